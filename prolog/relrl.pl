@@ -1,0 +1,352 @@
+:- module(relrl,
+          [ rstate/4,                   % +Domain, +Kind, +State, -RState
+            applicable/4,               % +Domain, +Kind, +State, -Applicable
+            rstate_and_actions/5,       % +Domain, +Kind, +State, -RState, -Applicable
+            induce/5,                   % +Domain, +Kind, +State, +Action, -Result
+            induce_text/5,              % +Domain, +Kind, +State, +Action, -Result
+            covering_r_action/5,        % +Domain, +Kind, +State, +Action, -Id
+            r_action_ids/3,             % +Domain, +Kind, -Ids
+            all_r_actions/3,            % +Domain, +Kind, -Clauses
+            consistency/4,              % +Domain, +Kind, +States, -Violations
+            clause_text/3,              % +Domain, +Clause, -Text
+            policy_facts_text/3,        % +Domain, +Entries, -Text
+            best_action/5,              % +Domain, +Kind, +State, -Id, -Actions
+            check_domain/2              % +Domain, -Problems
+          ]).
+
+/** <module> Domain-independent relational reinforcement learning
+
+A *domain* is a module (a `rules.pl` file) that declares, for each learning problem or
+*kind* it supports:
+
+  - feature(Kind, Name): Name(+State, -Value) is det computes one relation of the r-state;
+  - post_feature(Kind, Name) (optional): Name(+State1, +State2, -Value) is det, a relation
+    that must hold after the move, for r-actions with postconditions (chapter Exhibits 1, 3);
+  - transition(Kind, State1, Action, State2) (with postconditions): enumerates the primitive
+    actions that are possible in State1 with their successor states;
+  - action_value(Kind, Action): the generalized actions (for the all-r-actions generator);
+  - feature_value(Name, Value): the possible values of a feature (for the generator);
+  - generalize(Kind, Action, General) (optional): the generalized form of a primitive
+    action; the default is the action itself.
+
+r-actions are clauses of the domain's dynamic, multifile predicates
+
+  - r_action(Id, Kind, State, Action) without postconditions (Exhibits 2, 4, 5), and
+  - r_action(Id, Kind, State1, Action, State2) with postconditions (Exhibits 1, 3).
+
+The *r-state* of a state is the sorted list of Name(Value) atoms, one per feature of the
+kind. Ids are unique within a domain across kinds.
+*/
+
+:- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
+:- use_module(library(lists), [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2]).
+:- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2]).
+:- use_module(library(aggregate), [aggregate_all/3]).
+
+%!  rstate(+Domain, +Kind, +State, -RState) is det.
+%
+%   RState is the sorted list of Name(Value) atoms of every feature of Kind. Raises
+%   error(relrl_feature(Why, Domain:Name), State) when a feature fails, has more than one
+%   value or returns a non-ground value.
+
+rstate(M, K, S, RState) :-
+    findall(F, M:feature(K, F), Fs),
+    (   Fs == []
+    ->  existence_error(relrl_kind, M:K)
+    ;   true
+    ),
+    maplist(feature_atom(M, S), Fs, Atoms),
+    sort(Atoms, RState).
+
+feature_atom(M, S, F, Atom) :-
+    findall(V, call(M:F, S, V), Vs),
+    single_value(Vs, M:F, S, V),
+    Atom =.. [F, V].
+
+single_value([V], MF, S, V) :- !,
+    (   ground(V)
+    ->  true
+    ;   throw(error(relrl_feature(non_ground, MF), S))
+    ).
+single_value([], MF, S, _) :- !,
+    throw(error(relrl_feature(no_value, MF), S)).
+single_value(Vs, MF, S, _) :-
+    throw(error(relrl_feature(several_values(Vs), MF), S)).
+
+%!  applicable(+Domain, +Kind, +State, -Applicable) is det.
+%
+%   Applicable is a list of Id-Actions, sorted by Id, one per applicable r-action of Kind,
+%   where Actions is the sorted list of its ground instantiations in State.
+
+applicable(M, K, S, Applicable) :-
+    findall(Id-A, solution(M, K, S, Id, A), Pairs0),
+    sort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Applicable).
+
+solution(M, K, S, Id, A) :-
+    (   current_predicate(M:r_action/4),
+        M:r_action(Id, K, S, A)
+    ;   current_predicate(M:r_action/5),
+        M:r_action(Id, K, S, A, _)
+    ),
+    ground(A).
+
+%!  rstate_and_actions(+Domain, +Kind, +State, -RState, -Applicable) is det.
+%
+%   Both of the above in one call: what a learner needs at every step.
+
+rstate_and_actions(M, K, S, RState, Applicable) :-
+    rstate(M, K, S, RState),
+    applicable(M, K, S, Applicable).
+
+%!  covering_r_action(+Domain, +Kind, +State, +Action, -Id) is semidet.
+%
+%   Id is the smallest existing r-action of Kind that has Action among its instantiations
+%   in State.
+
+covering_r_action(M, K, S, A, Id) :-
+    aggregate_all(min(I), solution_for(M, K, S, A, I), Id),
+    integer(Id).
+
+solution_for(M, K, S, A, Id) :-
+    (   current_predicate(M:r_action/4),
+        M:r_action(Id, K, S, A1),
+        A1 =@= A
+    ;   current_predicate(M:r_action/5),
+        M:r_action(Id, K, S, A1, _),
+        A1 =@= A
+    ).
+
+%!  induce(+Domain, +Kind, +State, +Action, -Result) is det.
+%
+%   Behavioural cloning of one frame (chapter Algorithm 2). Result is existing(Id) when
+%   Action is already an instance of r-action Id in State; otherwise a new r-action built
+%   from the r-state of State and the generalized Action is asserted and Result is
+%   new(Id, Clause). Kinds with post_feature/2 declarations get an r-action with
+%   postconditions evaluated on the successor state of Action.
+
+induce(M, K, S, A, Result) :-
+    (   covering_r_action(M, K, S, A, Id)
+    ->  Result = existing(Id)
+    ;   new_clause(M, K, S, A, Id, Clause),
+        assertz(M:Clause),
+        Result = new(Id, Clause)
+    ).
+
+%!  induce_text(+Domain, +Kind, +State, +Action, -Result) is det.
+%
+%   As induce/5, but a new r-action comes back as new(Id, Text) with the clause written by
+%   clause_text/3, so that callers never have to carry its variables.
+
+induce_text(M, K, S, A, Result) :-
+    induce(M, K, S, A, R0),
+    (   R0 = new(Id, Clause)
+    ->  clause_text(M, Clause, Text),
+        Result = new(Id, Text)
+    ;   Result = R0
+    ).
+
+new_clause(M, K, S, A, Id, Clause) :-
+    next_id(M, Id),
+    rstate(M, K, S, RState),
+    generalized(M, K, A, G),
+    (   has_post_features(M, K)
+    ->  (   M:transition(K, S, A, S2)
+        ->  true
+        ;   domain_error(relrl_possible_action(M:K), A)
+        ),
+        findall(F, M:post_feature(K, F), PFs),
+        maplist(post_atom(M, S, S2), PFs, PostAtoms),
+        maplist(pre_goal(S1), RState, Pre),
+        maplist(post_goal(S1, S2v), PostAtoms, Post),
+        append([Pre, [transition(K, S1, G, S2v)], Post], Goals),
+        list_conj(Goals, Body),
+        Clause = (r_action(Id, K, S1, G, S2v) :- Body)
+    ;   maplist(pre_goal(S1), RState, Pre),
+        list_conj(Pre, Body),
+        Clause = (r_action(Id, K, S1, G) :- Body)
+    ).
+
+has_post_features(M, K) :-
+    current_predicate(M:post_feature/2),
+    M:post_feature(K, _),
+    !.
+
+generalized(M, K, A, G) :-
+    (   current_predicate(M:generalize/3),
+        M:generalize(K, A, G0)
+    ->  G = G0
+    ;   G = A
+    ).
+
+post_atom(M, S1, S2, F, Atom) :-
+    findall(V, call(M:F, S1, S2, V), Vs),
+    single_value(Vs, M:F, S1, V),
+    Atom =.. [F, V].
+
+pre_goal(S, Atom, Goal) :-
+    Atom =.. [F, V],
+    Goal =.. [F, S, V].
+
+post_goal(S1, S2, Atom, Goal) :-
+    Atom =.. [F, V],
+    Goal =.. [F, S1, S2, V].
+
+list_conj([], true).
+list_conj([G], G) :- !.
+list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
+
+next_id(M, Id) :-
+    findall(I, r_action_head_id(M, _, I), Ids),
+    (   Ids == []
+    ->  Id = 1
+    ;   max_list(Ids, Max),
+        Id is Max + 1
+    ).
+
+r_action_head_id(M, K, Id) :-
+    (   current_predicate(M:r_action/4),
+        clause(M:r_action(Id, K, _, _), _)
+    ;   current_predicate(M:r_action/5),
+        clause(M:r_action(Id, K, _, _, _), _)
+    ),
+    integer(Id).
+
+%!  r_action_ids(+Domain, ?Kind, -Ids) is det.
+%
+%   Ids is the sorted list of the ids of the r-actions of Kind.
+
+r_action_ids(M, K, Ids) :-
+    findall(I, r_action_head_id(M, K, I), Ids0),
+    sort(Ids0, Ids).
+
+%!  all_r_actions(+Domain, +Kind, -Clauses) is det.
+%
+%   Asserts and returns the full cross product of Kind's feature values with its
+%   action_value/2 actions (the chapter's experiment 4 baseline), skipping combinations
+%   an existing r-action already covers with the same preconditions.
+
+all_r_actions(M, K, Clauses) :-
+    findall(F, M:feature(K, F), Fs),
+    findall(A, M:action_value(K, A), As),
+    findall(Atoms, feature_combination(M, Fs, Atoms), Combos),
+    foldl(add_combo_actions(M, K, As), Combos, [], Rev),
+    reverse(Rev, Clauses).
+
+feature_combination(M, Fs, Atoms) :-
+    maplist(feature_value_atom(M), Fs, Atoms0),
+    sort(Atoms0, Atoms).
+
+feature_value_atom(M, F, Atom) :-
+    M:feature_value(F, V),
+    Atom =.. [F, V].
+
+add_combo_actions(M, K, As, Atoms, Acc0, Acc) :-
+    foldl(add_combo_action(M, K, Atoms), As, Acc0, Acc).
+
+add_combo_action(M, K, Atoms, A, Acc0, Acc) :-
+    maplist(pre_goal(S), Atoms, Pre),
+    list_conj(Pre, Body),
+    (   clause(M:r_action(_, K, S0, A0), Body0),
+        A0 =@= A,
+        (S0-Body0) =@= (S-Body)
+    ->  Acc = Acc0
+    ;   next_id(M, Id),
+        Clause = (r_action(Id, K, S, A) :- Body),
+        assertz(M:Clause),
+        Acc = [Clause|Acc0]
+    ).
+
+%!  consistency(+Domain, +Kind, +States, -Violations) is det.
+%
+%   Checks the chapter's condition on sampled States: an r-action applicable in one
+%   instance of an r-state must be applicable in all its instances. Violations is a list of
+%   violation(RState, Id, Applicable, Instances): Id applied in Applicable of the
+%   Instances sampled states of RState, with 0 < Applicable < Instances.
+
+consistency(M, K, States, Violations) :-
+    findall(RS-Ids,
+            ( member(S, States),
+              rstate(M, K, S, RS),
+              applicable(M, K, S, App),
+              pairs_keys(App, Ids)
+            ),
+            Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    findall(V, (member(G, Groups), group_violation(G, V)), Violations).
+
+group_violation(RS-IdLists, violation(RS, Id, N, Total)) :-
+    length(IdLists, Total),
+    Total > 1,
+    foldl(union_ids, IdLists, [], All),
+    member(Id, All),
+    aggregate_all(count, (member(L, IdLists), memberchk(Id, L)), N),
+    N < Total.
+
+union_ids(L, Acc0, Acc) :-
+    append(L, Acc0, Acc1),
+    sort(Acc1, Acc).
+
+%!  clause_text(+Domain, +Clause, -Text) is det.
+%
+%   Text is Clause written as a module-qualified clause of Domain, ready to be appended to a
+%   learned-clause file.
+
+clause_text(M, Clause, Text) :-
+    with_output_to(string(Text), portray_clause(M:Clause)).
+
+%!  policy_facts_text(+Domain, +Entries, -Text) is det.
+%
+%   Entries is a list of q(RState, Id, Value) and best_r_action(RState, Id) terms; Text is
+%   the consultable file that defines them as facts of Domain.
+
+policy_facts_text(M, Entries, Text) :-
+    with_output_to(string(Text),
+                   ( format(":- dynamic ~q:q/3, ~q:best_r_action/2.~n", [M, M]),
+                     format(":- multifile ~q:q/3, ~q:best_r_action/2.~n~n", [M, M]),
+                     forall(member(E, Entries), portray_clause(M:E))
+                   )).
+
+%!  best_action(+Domain, +Kind, +State, -Id, -Actions) is semidet.
+%
+%   The policy's choice in State: the applicable r-action with the highest exported
+%   Q-value for the r-state of State, with its ground instantiations.
+
+best_action(M, K, S, Id, Actions) :-
+    rstate_and_actions(M, K, S, RS, App),
+    findall(Q-I-As,
+            ( member(I-As, App),
+              (   current_predicate(M:q/3), M:q(RS, I, Q0)
+              ->  Q = Q0
+              ;   Q = -1.0e300
+              )
+            ),
+            Scored),
+    Scored \== [],
+    max_member(_-Id-Actions, Scored).
+
+%!  check_domain(+Domain, -Problems) is det.
+%
+%   Problems lists what the domain module lacks: kinds without features, features that
+%   are not defined, and r_action predicates that are not dynamic and multifile.
+
+check_domain(M, Problems) :-
+    findall(P, domain_problem(M, P), Problems).
+
+domain_problem(M, no_features) :-
+    \+ (current_predicate(M:feature/2), M:feature(_, _)).
+domain_problem(M, undefined_feature(K, F/2)) :-
+    current_predicate(M:feature/2),
+    M:feature(K, F),
+    \+ current_predicate(M:F/2).
+domain_problem(M, undefined_post_feature(K, F/3)) :-
+    current_predicate(M:post_feature/2),
+    M:post_feature(K, F),
+    \+ current_predicate(M:F/3).
+domain_problem(M, not_dynamic(r_action/N)) :-
+    member(N, [4, 5]),
+    current_predicate(M:r_action/N),
+    functor(H, r_action, N),
+    \+ ( predicate_property(M:H, dynamic),
+         predicate_property(M:H, multifile) ).

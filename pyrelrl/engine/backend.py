@@ -1,0 +1,18 @@
+"""What a Prolog backend must do: run one goal term through ``pyrelrl_bridge:run/5``."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from pyrelrl.engine.terms import PlValue
+
+
+class Backend(Protocol):
+    """A way to reach the (single, per-process) SWI-Prolog engine."""
+
+    name: str
+
+    def run(self, goal: PlValue, mode: str, time_limit: float) -> PlValue:
+        """Run ``goal`` in ``mode`` (``once``/``all``) and return the decoded result term of
+        ``pyrelrl_bridge:run/5``: ``ok(Bindings)``, ``fail`` or ``exception(E, Text)``."""
+        ...

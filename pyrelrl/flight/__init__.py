@@ -1,0 +1,6 @@
+"""Flight domain, Python side: JSBSim wrapper, missions, features, expert pilots and traces."""
+
+import os
+
+# JSBSim prints its banner on the first FGFDMExec unless this is set before jsbsim is imported.
+os.environ.setdefault("JSBSIM_DEBUG", "0")

@@ -1,0 +1,145 @@
+"""Scripted expert pilots: features -> stick (X, Y) in the chapter's stick units.
+
+The base pilot is a PID autopilot: the heading error gives a bank command (the law in
+:func:`pyrelrl.flight.navigation.commanded_bank`), a PD loop on bank gives the aileron; the angle
+between the flight path and the line of sight to the goal drives a PI loop on the elevator, with
+pitch-rate damping and extra back pressure in turns (a banked wing lifts less vertically). Worse
+pilots wrap it: stick noise, reaction delay, lower gains. Every pilot is a callable with
+``reset()``, so any features -> stick function (e.g. a learned relational policy) can replace it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from pyrelrl.errors import ConfigError
+from pyrelrl.flight.navigation import commanded_bank
+from pyrelrl.flight.sim import AILERON_GAIN, ELEVATOR_GAIN, Y_NEUTRAL
+
+Stick = tuple[float, float]
+Controller = Callable[[Mapping[str, float]], Stick]
+
+STICK_X_LIMIT = 1.0 / AILERON_GAIN  # beyond this the aileron saturates anyway
+
+
+@dataclass
+class PidGains:
+    """Gains of :class:`PidPilot` (surface units per degree / degree-second)."""
+
+    roll_p: float = 0.025
+    roll_d: float = 0.006
+    path_p: float = 0.03
+    path_i: float = 0.01
+    pitch_d: float = 0.01
+    turn_comp: float = 0.15
+    max_path_deg: float = 12.0
+    max_bank_deg: float = 45.0
+
+
+class PidPilot:
+    """Well-tuned autopilot flying straight at each goal."""
+
+    name = "pid"
+
+    def __init__(self, gains: PidGains | None = None, control_hz: int = 10) -> None:
+        self.gains = gains or PidGains()
+        self.dt = 1.0 / control_hz
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the integrator (start of a flight)."""
+        self._integral = 0.0
+
+    def __call__(self, f: Mapping[str, float]) -> Stick:
+        g = self.gains
+        bank_cmd = max(-g.max_bank_deg, min(g.max_bank_deg, commanded_bank(f["orientation_deg"])))
+        aileron = g.roll_p * (bank_cmd - f["roll_deg"]) - g.roll_d * f["roll_rate_dps"]
+
+        # Aim the velocity vector at the goal; the integral absorbs trim changes as speed bleeds.
+        los = max(-g.max_path_deg, min(g.max_path_deg, f["los_elevation_deg"]))
+        error = los - f["flight_path_deg"]
+        self._integral = max(-40.0, min(40.0, self._integral + error * self.dt))
+        roll = math.radians(max(-70.0, min(70.0, f["roll_deg"])))
+        nose_up = (
+            g.path_p * error
+            + g.path_i * self._integral
+            - g.pitch_d * f["pitch_rate_dps"]
+            + g.turn_comp * (1.0 / math.cos(roll) - 1.0)
+        )
+        x = aileron / AILERON_GAIN
+        y = Y_NEUTRAL - nose_up / ELEVATOR_GAIN  # positive elevator (larger Y) = nose down
+        return clip_stick(x, y)
+
+
+def clip_stick(x: float, y: float) -> Stick:
+    """Stick limited to the range in which the surfaces respond."""
+    y_span = 2.0 / ELEVATOR_GAIN
+    x = max(-STICK_X_LIMIT, min(STICK_X_LIMIT, x))
+    y = max(Y_NEUTRAL - y_span, min(Y_NEUTRAL + y_span, y))
+    return x, y
+
+
+class ImperfectPilot:
+    """A base pilot seen through stick noise (Gaussian) and a reaction delay (whole steps)."""
+
+    def __init__(
+        self,
+        base: Controller,
+        name: str,
+        noise_x: float = 0.0,
+        noise_y: float = 0.0,
+        delay_steps: int = 0,
+        seed: int = 0,
+    ) -> None:
+        if delay_steps < 0 or noise_x < 0 or noise_y < 0:
+            raise ConfigError("noise and delay of a pilot must not be negative")
+        self.base = base
+        self.name = name
+        self.noise = (noise_x, noise_y)
+        self.delay_steps = delay_steps
+        self.seed = seed
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        """Restart the delay line and the noise stream."""
+        if seed is not None:
+            self.seed = seed
+        self._rng = np.random.default_rng(self.seed)
+        self._queue: deque[Stick] = deque()
+        reset = getattr(self.base, "reset", None)
+        if callable(reset):
+            reset()
+
+    def __call__(self, f: Mapping[str, float]) -> Stick:
+        self._queue.append(self.base(f))
+        # Until the first decision comes through the delay line the stick stays centred.
+        x, y = self._queue.popleft() if len(self._queue) > self.delay_steps else (0.0, Y_NEUTRAL)
+        nx, ny = self.noise
+        if nx:
+            x += float(self._rng.normal(0.0, nx))
+        if ny:
+            y += float(self._rng.normal(0.0, ny))
+        return clip_stick(x, y)
+
+
+PILOT_NAMES = ("pid", "pid-noisy", "pid-laggy", "novice")
+
+
+def make_pilot(name: str, seed: int = 0, control_hz: int = 10) -> Controller:
+    """A scripted pilot by name: ``pid`` (best), ``pid-noisy``, ``pid-laggy``, ``novice``."""
+    if name == "pid":
+        return PidPilot(control_hz=control_hz)
+    steps = max(1, round(0.3 * control_hz))  # a 0.3 s reaction time
+    if name == "pid-noisy":
+        return ImperfectPilot(PidPilot(control_hz=control_hz), name, 0.02, 0.03, 0, seed)
+    if name == "pid-laggy":
+        return ImperfectPilot(PidPilot(control_hz=control_hz), name, 0.0, 0.0, steps, seed)
+    if name == "novice":
+        soft = PidGains(roll_p=0.015, roll_d=0.003, path_p=0.02, path_i=0.005, turn_comp=0.08)
+        return ImperfectPilot(PidPilot(soft, control_hz), name, 0.03, 0.04, steps, seed)
+    raise ConfigError(f"unknown pilot '{name}' (known: {', '.join(PILOT_NAMES)})")

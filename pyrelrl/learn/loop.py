@@ -1,0 +1,145 @@
+"""The episode loop: simulator state -> Prolog r-state -> learner -> r-action -> primitive action.
+
+An environment is Gymnasium-like but relational: ``reset`` and ``step`` return a ground *state
+term* (what the domain's feature predicates read) instead of an observation array, and
+``step`` takes one primitive action per kind (the flight domain has two controllers, ``al``
+and ``el``, learned as separate problems on the same flights).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from pyrelrl.learn.agents import Agent
+from pyrelrl.learn.domain import Domain, RState
+
+
+class RelationalEnv(Protocol):
+    """The environment side of the loop."""
+
+    kinds: tuple[str, ...]
+
+    def reset(self, *, seed: int | None = None) -> tuple[Any, dict[str, Any]]:
+        """Start an episode; return (state term, info)."""
+        ...
+
+    def step(self, actions: Mapping[str, Any]) -> tuple[Any, float | Mapping[str, float], bool,
+                                                        bool, dict[str, Any]]:
+        """Apply one primitive action per kind; return (state, reward, terminated, truncated,
+        info). The reward may be one number for all kinds or one per kind."""
+        ...
+
+
+class Teacher(Protocol):
+    """Someone (a scripted expert or a person) who can say what to do in a state."""
+
+    def advise(self, kind: str, state: Any, rstate: RState,
+               applicable: Mapping[int, list[Any]]) -> Any | None:
+        """A primitive action for ``kind``; asked whenever no r-action applies, and also
+        allowed to intervene (return an action) when some do. ``None`` means no advice."""
+        ...
+
+
+@dataclass
+class EpisodeResult:
+    """What one episode did."""
+
+    steps: int = 0
+    reward: dict[str, float] = field(default_factory=dict)
+    terminated: bool = False
+    truncated: bool = False
+    no_action: dict[str, int] = field(default_factory=dict)
+    induced: dict[str, int] = field(default_factory=dict)
+    info: dict[str, Any] = field(default_factory=dict)
+
+
+def choose_instance(actions: list[Any], rng: np.random.Generator) -> Any:
+    """One ground instantiation of the chosen r-action, uniformly at random."""
+    return actions[0] if len(actions) == 1 else actions[int(rng.integers(len(actions)))]
+
+
+def run_episode(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent],
+                rng: np.random.Generator, *, seed: int | None = None,
+                no_action_reward: float = -10.0, max_steps: int = 100_000,
+                teacher: Teacher | None = None, provenance: str = "") -> EpisodeResult:
+    """Play one episode with one agent per kind; learn when the agents' ``learning`` is on.
+
+    When a kind has no applicable r-action the teacher (if any) is asked and a new r-action
+    is induced from the answer; without a teacher, or without an answer, that kind receives
+    ``no_action_reward`` and the episode ends (the chapter's -10).
+    """
+    kinds = tuple(agents)
+    out = EpisodeResult(reward=dict.fromkeys(kinds, 0.0), no_action=dict.fromkeys(kinds, 0),
+                        induced=dict.fromkeys(kinds, 0))
+    state, info = env.reset(seed=seed)
+    chosen: dict[str, int | None] = {}
+    views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
+    for k in kinds:
+        views[k] = _view(domain, k, state, teacher, out, provenance, 0)
+        s, app = views[k]
+        chosen[k] = agents[k].start(s, sorted(app), rng) if app else None
+    if any(a is None for a in chosen.values()):
+        for k in kinds:
+            if chosen[k] is None:
+                out.no_action[k] += 1
+                out.reward[k] += no_action_reward
+        out.terminated = True
+        return out
+    while True:
+        actions = {k: choose_instance(views[k][1][chosen[k]], rng) for k in kinds}
+        state, reward, terminated, truncated, info = env.step(actions)
+        out.steps += 1
+        if out.steps >= max_steps:
+            truncated = True
+        rewards = reward if isinstance(reward, Mapping) else dict.fromkeys(kinds, reward)
+        stop = terminated or truncated
+        next_views = {}
+        if not terminated:
+            for k in kinds:
+                next_views[k] = _view(domain, k, state, teacher, out, provenance, out.steps)
+        stuck = [k for k in kinds if not terminated and not next_views[k][1]]
+        for k in kinds:
+            r = float(rewards[k])
+            if k in stuck:
+                r += no_action_reward
+                out.no_action[k] += 1
+            out.reward[k] += r
+            if terminated:
+                agents[k].step(r, (), [], True, rng)
+                continue
+            s2, app2 = next_views[k]
+            ids2 = sorted(app2)
+            if stuck:
+                # Without an r-action for one controller the flight cannot go on.
+                agents[k].step(r, s2, ids2, True, rng)
+            elif truncated:
+                # A time limit is not a terminal state: bootstrap, then stop.
+                agents[k].step(r, s2, ids2, False, rng)
+            else:
+                chosen[k] = agents[k].step(r, s2, ids2, False, rng)
+        if stuck or stop:
+            out.terminated = terminated or bool(stuck)
+            out.truncated = truncated and not out.terminated
+            out.info = info
+            return out
+        views = next_views
+
+
+def _view(domain: Domain, kind: str, state: Any, teacher: Teacher | None, out: EpisodeResult,
+          provenance: str, step: int) -> tuple[RState, dict[int, list[Any]]]:
+    s, app = domain.rstate_and_actions(kind, state)
+    if teacher is None:
+        return s, app
+    advice = teacher.advise(kind, state, s, app)
+    if advice is None:
+        return s, app
+    induced = domain.induce(kind, state, advice, f"{provenance} step {step}".strip())
+    if induced.new:
+        out.induced[kind] += 1
+        app = domain.applicable(kind, state)
+    # The teacher's choice is what happens now: keep only the r-action that covers it.
+    return s, {induced.id: [advice]} if induced.id in app else app

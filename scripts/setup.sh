@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# One-time (idempotent) set-up: system packages, SWI-Prolog >= 9.1.12, the .venv virtualenv
+# with pyrelrl installed in editable mode with its extras. Called by `make setup`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+log() { echo "[setup] $*" >&2; }
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+pick_python() {
+  for p in python3.11 python3; do
+    if command -v "$p" >/dev/null 2>&1 &&
+       "$p" -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else 1)'; then
+      echo "$p"; return 0
+    fi
+  done
+  return 1
+}
+
+PYTHON=$(pick_python) || { log "Python >= 3.11 is required"; exit 1; }
+
+# A system Python needs Debian's venv and headers packages; pyenv/other builds carry their own.
+if ! "$PYTHON" -c 'import ensurepip, venv' >/dev/null 2>&1; then
+  log "installing python3-venv"
+  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv python3-dev
+fi
+
+SWIPL_BIN=$(bash scripts/setup-swipl.sh | tail -n 1)
+export PATH="$SWIPL_BIN:$PATH"
+log "SWI-Prolog: $(swipl --version)"
+
+if [ ! -x .venv/bin/python ]; then
+  log "creating .venv with $PYTHON"
+  "$PYTHON" -m venv .venv
+fi
+echo "$SWIPL_BIN" > .venv/pyrelrl-swipl-bin
+log "installing pyrelrl and its extras into .venv"
+.venv/bin/python -m pip install --disable-pip-version-check -q --upgrade pip >&2
+.venv/bin/python -m pip install --disable-pip-version-check -q -e ".[dev,plot]" >&2
+.venv/bin/python -c 'import janus_swi, pyswip, jsbsim, pymunk, numpy' \
+  || { log "the installed packages do not import"; exit 1; }
+log "ready"
