@@ -2,6 +2,8 @@
           [ rstate/4,                   % +Domain, +Kind, +State, -RState
             applicable/4,               % +Domain, +Kind, +State, -Applicable
             rstate_and_actions/5,       % +Domain, +Kind, +State, -RState, -Applicable
+            view/6,                     % +Domain, +Kind, +State, -RStateNo, -Ids, -ActionNos
+            interned/2,                 % ?No, ?Term
             induce/5,                   % +Domain, +Kind, +State, +Action, -Result
             induce_text/5,              % +Domain, +Kind, +State, +Action, -Result
             covering_r_action/5,        % +Domain, +Kind, +State, +Action, -Id
@@ -40,7 +42,7 @@ kind. Ids are unique within a domain across kinds.
 
 :- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
 :- use_module(library(lists), [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2]).
-:- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2]).
+:- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 
 %!  rstate(+Domain, +Kind, +State, -RState) is det.
@@ -98,6 +100,40 @@ solution(M, K, S, Id, A) :-
 rstate_and_actions(M, K, S, RState, Applicable) :-
     rstate(M, K, S, RState),
     applicable(M, K, S, Applicable).
+
+%!  view(+Domain, +Kind, +State, -RStateNo, -Ids, -ActionNos) is det.
+%
+%   rstate_and_actions/5 with the r-state and every ground action replaced by a small
+%   integer (see interned/2). A learner calls this at every step; integers cross to Python
+%   much faster than terms and the caller decodes each number once.
+
+view(M, K, S, RNo, Ids, ActionNos) :-
+    rstate_and_actions(M, K, S, RS, App),
+    intern(RS, RNo),
+    pairs_keys_values(App, Ids, Actions),
+    maplist(maplist(intern), Actions, ActionNos).
+
+:- dynamic interned_/3.
+
+%!  intern(+Term, -No) is det.
+%
+%   The number of ground Term in this process, assigning the next one when new. Indexed on
+%   the term's hash, so lookups stay fast with many thousands of terms.
+
+intern(T, N) :-
+    term_hash(T, H),
+    (   interned_(H, T, N0)
+    ->  N = N0
+    ;   flag(relrl_interned, N, N + 1),
+        assertz(interned_(H, T, N))
+    ).
+
+%!  interned(?No, ?Term) is nondet.
+%
+%   The ground term that intern/2 numbered No.
+
+interned(N, T) :-
+    interned_(_, T, N).
 
 %!  covering_r_action(+Domain, +Kind, +State, +Action, -Id) is semidet.
 %

@@ -10,8 +10,15 @@ from typing import Any, TextIO
 class Progress:
     """``Progress(total, "training").update(1, success=0.4)``; redraws at most 10 times/s."""
 
-    def __init__(self, total: int | None, label: str, *, enabled: bool = True,
-                 stream: TextIO | None = None, start: int = 0) -> None:
+    def __init__(
+        self,
+        total: int | None,
+        label: str,
+        *,
+        enabled: bool = True,
+        stream: TextIO | None = None,
+        start: int = 0,
+    ) -> None:
         self.total = total
         self.label = label
         self.enabled = enabled
@@ -39,8 +46,10 @@ class Progress:
             frac = min(1.0, self.count / self.total)
             bar = "#" * int(frac * 24)
             eta = (self.total - self.count) / rate if rate > 0 else float("inf")
-            line = (f"{self.label} [{bar:<24}] {self.count}/{self.total} "
-                    f"{rate:.1f}/s ETA {_duration(eta)} {extra}")
+            line = (
+                f"{self.label} [{bar:<24}] {self.count}/{self.total} "
+                f"{rate:.1f}/s ETA {_duration(eta)} {extra}"
+            )
         else:
             line = f"{self.label} {self.count} {rate:.1f}/s {extra}"
         self.stream.write("\r" + line[:160].ljust(80))

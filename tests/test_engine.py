@@ -23,8 +23,17 @@ X, Y = Var("X"), Var("Y")
 
 
 def test_values_round_trip(prolog):
-    value = Term("f", "atom", String("a string"), [1, -2, 2.5, []], Term("g", "x y", 3),
-                 "héllo wörld", 2**62, -0.0, [Term("h", [1, [2, [3]]])])
+    value = Term(
+        "f",
+        "atom",
+        String("a string"),
+        [1, -2, 2.5, []],
+        Term("g", "x y", 3),
+        "héllo wörld",
+        2**62,
+        -0.0,
+        [Term("h", [1, [2, [3]]])],
+    )
     res = prolog.query_once(t("=", X, value))
     assert res == {"X": value}
     assert isinstance(res["X"].args[1], String)

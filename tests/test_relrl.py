@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import subprocess
-from pathlib import Path
 
 import pytest
 
@@ -32,7 +31,10 @@ def toy(prolog, tmp_path):
 def test_rstate_is_sorted_set_of_feature_atoms(toy):
     assert toy.kinds() == ["nav", "navp"]
     assert toy.rstate("navp", grid(0, 3, 4, 3)) == (
-        Term("goal_x", "east"), Term("goal_y", "here"), Term("wall", "yes"))
+        Term("goal_x", "east"),
+        Term("goal_y", "here"),
+        Term("wall", "yes"),
+    )
 
 
 def test_induction_new_then_existing_and_file(toy, tmp_path):
@@ -64,12 +66,26 @@ def test_postcondition_r_action_has_every_satisfying_instantiation(toy):
 def test_learned_file_is_consultable_in_a_fresh_engine(toy, tmp_path):
     toy.induce("nav", grid(1, 1, 4, 0), move("east"), "t.jsonl frame 1")
     toy.induce("navp", grid(1, 1, 4, 0), move("east"), "t.jsonl frame 1")
-    goal = ("relrl:applicable(grid, navp, grid(1,1,4,0,6), A), print(A), nl, "
-            "relrl:applicable(grid, nav, grid(1,1,4,0,6), B), print(B), nl")
+    goal = (
+        "relrl:applicable(grid, navp, grid(1,1,4,0,6), A), print(A), nl, "
+        "relrl:applicable(grid, nav, grid(1,1,4,0,6), B), print(B), nl"
+    )
     out = subprocess.run(
-        ["swipl", "-q", "-g", goal, "-t", "halt", str(prolog_dir() / "relrl.pl"),
-         str(TOY_RULES), str(tmp_path / "learned.pl")],
-        capture_output=True, text=True, check=True)
+        [
+            "swipl",
+            "-q",
+            "-g",
+            goal,
+            "-t",
+            "halt",
+            str(prolog_dir() / "relrl.pl"),
+            str(TOY_RULES),
+            str(tmp_path / "learned.pl"),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     lines = out.stdout.split()
     assert lines == ["[2-[move(east),move(south)]]", "[1-[move(east)]]"]
 
@@ -86,9 +102,20 @@ def test_consistency_checker_flags_r_actions_that_depend_on_more_than_the_r_stat
     states = [grid(x, y, 5, 0) for x in range(5) for y in range(1, 6)]
     assert toy.consistency("nav", states) == []
     # A hand-made r-action whose precondition looks at the exact x: not a function of r-state
-    prolog.assertz(t(":-", t("r_action", 99, "nav", Term("grid", 2, Var_("_"), Var_("_"),
-                                                         Var_("_"), Var_("_")),
-                             move("north")), "true"), module=toy.module)
+    prolog.assertz(
+        t(
+            ":-",
+            t(
+                "r_action",
+                99,
+                "nav",
+                Term("grid", 2, Var_("_"), Var_("_"), Var_("_"), Var_("_")),
+                move("north"),
+            ),
+            "true",
+        ),
+        module=toy.module,
+    )
     violations = toy.consistency("nav", states)
     assert {v.id for v in violations} == {99}
     assert all(0 < v.applicable < v.instances for v in violations)
@@ -111,9 +138,22 @@ def test_policy_export_answers_in_plain_swipl(toy, tmp_path):
     export_policy(toy, {"nav": q}, tmp_path)
     goal = "relrl:best_action(grid, nav, grid(1,1,4,0,6), Id, Moves), print(Id-Moves), nl"
     out = subprocess.run(
-        ["swipl", "-q", "-g", goal, "-t", "halt", str(prolog_dir() / "relrl.pl"),
-         str(TOY_RULES), str(tmp_path / "learned.pl"), str(tmp_path / "policy.pl")],
-        capture_output=True, text=True, check=True)
+        [
+            "swipl",
+            "-q",
+            "-g",
+            goal,
+            "-t",
+            "halt",
+            str(prolog_dir() / "relrl.pl"),
+            str(TOY_RULES),
+            str(tmp_path / "learned.pl"),
+            str(tmp_path / "policy.pl"),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert out.stdout.strip() == f"{south}-[move(south)]"
     facts = (tmp_path / "policy.pl").read_text()
     assert f"grid:best_r_action([goal_x(east), goal_y(south)], {south})." in facts
@@ -132,9 +172,14 @@ unbound(_, _).
 """
 
 
-@pytest.mark.parametrize("name,error", [
-    ("fails", "has no value"), ("two", "several values"), ("unbound", "non-ground"),
-])
+@pytest.mark.parametrize(
+    "name,error",
+    [
+        ("fails", "has no value"),
+        ("two", "several values"),
+        ("unbound", "non-ground"),
+    ],
+)
 def test_feature_must_yield_exactly_one_ground_value(prolog, backend, tmp_path, name, error):
     rules = tmp_path / "bad.pl"
     rules.write_text(BAD_FEATURES.format(b=f"{backend}_{name}", name=name))
@@ -142,6 +187,8 @@ def test_feature_must_yield_exactly_one_ground_value(prolog, backend, tmp_path, 
     with pytest.raises(FeatureError, match=error) as info:
         d.rstate("k", 1)
     assert name in info.value.feature
+    with pytest.raises(FeatureError, match=error):  # the learner's fast path too
+        d.rstate_and_actions("k", 1)
 
 
 def test_feature_that_throws_or_loops(prolog, backend, tmp_path):
@@ -158,8 +205,10 @@ def test_feature_that_throws_or_loops(prolog, backend, tmp_path):
 
 def test_domain_declaration_problems_are_reported(prolog, backend, tmp_path):
     rules = tmp_path / "incomplete.pl"
-    rules.write_text(f":- module(incomplete_{backend}, []).\nfeature(k, missing_feature).\n"
-                     "r_action(1, k, _, go).\n")
+    rules.write_text(
+        f":- module(incomplete_{backend}, []).\nfeature(k, missing_feature).\n"
+        "r_action(1, k, _, go).\n"
+    )
     with pytest.raises(PrologLoadError) as info:
         Domain(rules, prolog=prolog)
     assert "undefined_feature(k, missing_feature/2)" in str(info.value)

@@ -16,3 +16,9 @@ class Backend(Protocol):
         """Run ``goal`` in ``mode`` (``once``/``all``) and return the decoded result term of
         ``pyrelrl_bridge:run/5``: ``ok(Bindings)``, ``fail`` or ``exception(E, Text)``."""
         ...
+
+    def view(
+        self, domain: str, kind: str, state: PlValue
+    ) -> tuple[int, list[int], list[list[int]]]:
+        """``relrl:view/6`` directly; raise ``FastPathError`` when it does not succeed."""
+        ...

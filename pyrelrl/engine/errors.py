@@ -19,8 +19,14 @@ class PrologError(PyrelrlError):
 class PrologLoadError(PrologError):
     """A ``.pl`` file did not load cleanly; ``path`` and ``line`` locate the first error."""
 
-    def __init__(self, text: str, path: str | None, line: int | None, term: Any = None,
-                 errors: list[str] | None = None):
+    def __init__(
+        self,
+        text: str,
+        path: str | None,
+        line: int | None,
+        term: Any = None,
+        errors: list[str] | None = None,
+    ):
         where = f"{path}:{line}: " if path and line else (f"{path}: " if path else "")
         super().__init__(where + text, term)
         self.path = path

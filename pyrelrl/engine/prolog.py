@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -45,7 +46,19 @@ def get_prolog(backend: str | None = None) -> Prolog:
     return _instances[name]
 
 
+def _ensure_swipl_on_path() -> None:
+    """Make the SWI-Prolog that ``make setup`` built findable when it is not on PATH: pyswip
+    locates ``libswipl`` by running ``swipl``."""
+    if shutil.which("swipl"):
+        return
+    cache = Path(os.environ.get("PYRELRL_CACHE", Path.home() / ".cache" / "pyrelrl"))
+    candidate = cache / "swipl" / "bin"
+    if (candidate / "swipl").exists():
+        os.environ["PATH"] = f"{candidate}{os.pathsep}{os.environ.get('PATH', '')}"
+
+
 def _make_backend(name: str) -> Any:
+    _ensure_swipl_on_path()
     if name == "janus":
         from pyrelrl.engine.janus_backend import JanusBackend
 
@@ -113,13 +126,15 @@ class Prolog:
         return module
 
     # -- queries --------------------------------------------------------------------------
-    def query_once(self, goal: PlValue, *, module: str | None = None,
-                   timeout: float | None = None) -> dict[str, Any] | None:
+    def query_once(
+        self, goal: PlValue, *, module: str | None = None, timeout: float | None = None
+    ) -> dict[str, Any] | None:
         """First solution of ``goal`` as ``{var: value}``, or ``None`` when it fails."""
         return self._call(self._goal(goal, module), "once", timeout or 0)
 
-    def query_all(self, goal: PlValue, *, module: str | None = None,
-                  timeout: float | None = None) -> list[dict[str, Any]]:
+    def query_all(
+        self, goal: PlValue, *, module: str | None = None, timeout: float | None = None
+    ) -> list[dict[str, Any]]:
         """Every solution of ``goal``, in order."""
         return self._call(self._goal(goal, module), "all", timeout or 0)
 
@@ -138,6 +153,24 @@ class Prolog:
     def retract(self, clause: PlValue, *, module: str | None = None) -> bool:
         """Remove the first clause that unifies with ``clause``; False when there is none."""
         return self.query_once(t("retract", self._goal(clause, module))) is not None
+
+    def view(
+        self, domain: str, kind: str, state: PlValue, *, timeout: float | None = None
+    ) -> tuple[int, list[int], list[list[int]]]:
+        """``relrl:view(Domain, Kind, State, RStateNo, Ids, ActionNos)``: the per-step call of
+        a learner, through each backend's fast path (errors are re-raised as usual)."""
+        from pyrelrl.engine.janus_backend import FastPathError
+
+        goal = qualified("relrl", t("view", domain, kind, state, Var("R"), Var("I"), Var("A")))
+        if not timeout:
+            try:
+                return self._backend.view(domain, kind, state)
+            except FastPathError:
+                pass  # run it again through the generic path, which translates the error
+        res = self._call(goal, "once", timeout or 0)
+        if res is None:
+            raise PrologError(f"relrl:view/6 failed for {show(state)}")
+        return res["R"], res["I"], res["A"]
 
     @staticmethod
     def _goal(goal: PlValue, module: str | None) -> PlValue:
@@ -166,8 +199,9 @@ class Prolog:
             if isinstance(formal, Term) and formal.name == "existence_error" and formal.arity == 2:
                 if formal.args[0] == "procedure":
                     pred = show(formal.args[1])
-                    return MissingPredicateError(text, pred, self._defining_file(formal.args[1]),
-                                                 exc)
+                    return MissingPredicateError(
+                        text, pred, self._defining_file(formal.args[1]), exc
+                    )
             if isinstance(formal, Term) and formal.name == "relrl_feature":
                 why, feature = formal.args
                 why_text = why.name if isinstance(why, Term) else str(why)
@@ -176,8 +210,9 @@ class Prolog:
                     "several_values": "gives several values for one state",
                     "non_ground": "gives a non-ground value",
                 }.get(why_text, why_text)
-                return FeatureError(f"feature {show(feature)} {msg}: {show(context)}",
-                                    show(feature), why_text, exc)
+                return FeatureError(
+                    f"feature {show(feature)} {msg}: {show(context)}", show(feature), why_text, exc
+                )
             if isinstance(formal, Term) and formal.name == "syntax_error":
                 path, line = _location(context, text)
                 return PrologSyntaxError(text, path, line, exc)
@@ -218,8 +253,12 @@ def _load_error(errors: list[Any], path: str) -> PrologLoadError:
     if line is None:
         loc_path, line = _location(None, texts[0])
     cls = PrologLoadError
-    if isinstance(first, Term) and first.name == "error" and isinstance(first.args[0], Term) \
-            and first.args[0].name == "syntax_error":
+    if (
+        isinstance(first, Term)
+        and first.name == "error"
+        and isinstance(first.args[0], Term)
+        and first.args[0].name == "syntax_error"
+    ):
         cls = PrologSyntaxError
     summary = " ".join(_LOCATION.sub("", ln).strip() for ln in texts[0].splitlines()).strip()
     return cls(summary or show(first), loc_path or path, line, first, texts)

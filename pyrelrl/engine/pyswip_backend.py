@@ -52,12 +52,14 @@ class _CApi:
         self.new_atom = b(lib, "PL_new_atom", c_size_t, c_char_p)
         self.new_functor = b(lib, "PL_new_functor_sz", c_size_t, c_size_t, c_size_t)
         self.term_type = b(lib, "PL_term_type", c_int, _term_t)
-        self.get_nchars = b(lib, "PL_get_nchars", c_int, _term_t, POINTER(c_size_t),
-                            POINTER(c_void_p), c_uint)
+        self.get_nchars = b(
+            lib, "PL_get_nchars", c_int, _term_t, POINTER(c_size_t), POINTER(c_void_p), c_uint
+        )
         self.get_int64 = b(lib, "PL_get_int64", c_int, _term_t, POINTER(c_int64))
         self.get_float = b(lib, "PL_get_float", c_int, _term_t, POINTER(c_double))
-        self.get_name_arity = b(lib, "PL_get_name_arity_sz", c_int, _term_t, POINTER(c_size_t),
-                                POINTER(c_size_t))
+        self.get_name_arity = b(
+            lib, "PL_get_name_arity_sz", c_int, _term_t, POINTER(c_size_t), POINTER(c_size_t)
+        )
         self.put_atom = b(lib, "PL_put_atom", c_int, _term_t, c_size_t)
         self.get_arg = b(lib, "PL_get_arg_sz", c_int, c_size_t, _term_t, _term_t)
         self.get_list = b(lib, "PL_get_list", c_int, _term_t, _term_t, _term_t)
@@ -79,6 +81,7 @@ class PyswipBackend:
 
         self._c = _CApi(pyswip.core._lib)
         self._run = self._c.predicate(b"run", 5, b"pyrelrl_bridge")
+        self._view = self._c.predicate(b"view", 6, b"relrl")
         self._functors: dict[tuple[str, int], int] = {}
         self._owner = threading.get_ident()
 
@@ -144,8 +147,9 @@ class PyswipBackend:
     def _text(self, ref: int, flags: int) -> str:
         length = c_size_t()
         ptr = c_void_p()
-        if not self._c.get_nchars(ref, ctypes.byref(length), ctypes.byref(ptr),
-                                  flags | _BUF_DISCARDABLE | _REP_UTF8):
+        if not self._c.get_nchars(
+            ref, ctypes.byref(length), ctypes.byref(ptr), flags | _BUF_DISCARDABLE | _REP_UTF8
+        ):
             raise TypeError("cannot read text from a Prolog term")
         return ctypes.string_at(ptr.value, length.value).decode("utf-8")
 
@@ -194,10 +198,36 @@ class PyswipBackend:
         raise TypeError(f"unsupported Prolog term type {kind} in a result")
 
     # -- running --------------------------------------------------------------------------
+    def view(
+        self, domain: str, kind: str, state: PlValue
+    ) -> tuple[int, list[int], list[list[int]]]:
+        """``relrl:view/6`` called directly (the learner's hot path); see the janus backend."""
+        from pyrelrl.engine.janus_backend import FastPathError
+
+        c = self._c
+        fid = c.open_frame()
+        try:
+            args = c.new_term_refs(6)
+            variables: dict[str, int] = {}
+            self._put(args, domain, variables)
+            self._put(args + 1, kind, variables)
+            self._put(args + 2, state, variables)
+            qid = c.open_query(None, _Q_NODEBUG | _Q_CATCH_EXCEPTION, self._view, args)
+            try:
+                if not c.next_solution(qid):
+                    raise FastPathError("relrl:view/6 failed or raised")
+                return self._get(args + 3), self._get(args + 4), self._get(args + 5)
+            finally:
+                c.cut_query(qid)
+        finally:
+            c.discard_frame(fid)
+
     def run(self, goal: PlValue, mode: str, time_limit: float) -> PlValue:
         if threading.get_ident() != self._owner:
-            raise RuntimeError("pyrelrl's pyswip backend must be used from the thread that "
-                               "created it; use processes for parallel work")
+            raise RuntimeError(
+                "pyrelrl's pyswip backend must be used from the thread that "
+                "created it; use processes for parallel work"
+            )
         c = self._c
         fid = c.open_frame()
         try:

@@ -45,6 +45,14 @@ class Term:
         object.__setattr__(self, "name", name)
         object.__setattr__(self, "args", tuple(_freeze(a) for a in args))
 
+    @classmethod
+    def _raw(cls, name: str, args: tuple[Any, ...]) -> Term:
+        """Build without freezing ``args`` (the caller guarantees they are hashable)."""
+        term = object.__new__(cls)
+        object.__setattr__(term, "name", name)
+        object.__setattr__(term, "args", args)
+        return term
+
     @property
     def arity(self) -> int:
         return len(self.args)

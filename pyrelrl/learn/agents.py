@@ -29,12 +29,14 @@ class Agent(Protocol):
 
     def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int: ...
 
-    def step(self, r: float, s2: RState, ids2: Sequence[int], done: bool,
-             rng: np.random.Generator) -> int | None: ...
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None: ...
 
 
-def epsilon_greedy(q: QTable, s: RState, ids: Sequence[int], epsilon: float,
-                   rng: np.random.Generator) -> tuple[int, bool]:
+def epsilon_greedy(
+    q: QTable, s: RState, ids: Sequence[int], epsilon: float, rng: np.random.Generator
+) -> tuple[int, bool]:
     """(chosen id, whether it was the greedy choice)."""
     if epsilon > 0 and rng.random() < epsilon:
         a = ids[int(rng.integers(len(ids)))]
@@ -156,6 +158,7 @@ def make_agent(algorithm: str, q: QTable | None = None, **hyper: float) -> Agent
     try:
         cls = ALGORITHMS[algorithm]
     except KeyError:
-        raise ValueError(f"unknown algorithm {algorithm!r}; expected one of "
-                         f"{', '.join(ALGORITHMS)}") from None
+        raise ValueError(
+            f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}"
+        ) from None
     return cls(q=q or QTable(), **hyper)

@@ -32,8 +32,14 @@ class CloningReport:
         return sum(self.induced.values())
 
 
-def clone(domain: Domain, frames: Iterable[Frame], *, kinds: Iterable[str] | None = None,
-          progress: bool = False, total: int | None = None) -> CloningReport:
+def clone(
+    domain: Domain,
+    frames: Iterable[Frame],
+    *,
+    kinds: Iterable[str] | None = None,
+    progress: bool = False,
+    total: int | None = None,
+) -> CloningReport:
     """Induce an r-action for every frame whose action no existing r-action covers.
 
     Incremental by construction: calling it again with more traces only adds r-actions.

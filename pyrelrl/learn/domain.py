@@ -80,23 +80,34 @@ def _rel(name: str, *args: Any) -> Term:
 class Domain:
     """One domain module loaded into the (per-process) SWI-Prolog engine."""
 
-    def __init__(self, rules: str | Path, *, prolog: Prolog | None = None,
-                 learned: str | Path | None = None, feature_timeout: float = 0.0) -> None:
+    def __init__(
+        self,
+        rules: str | Path,
+        *,
+        prolog: Prolog | None = None,
+        learned: str | Path | None = None,
+        feature_timeout: float = 0.0,
+    ) -> None:
         self.prolog = prolog or get_prolog()
         self.rules = Path(rules).resolve()
         module = self.prolog.consult(self.rules)
         if module is None:
-            raise PrologLoadError("a domain's rules file must be a module (:- module(...))",
-                                  str(self.rules), 1)
+            raise PrologLoadError(
+                "a domain's rules file must be a module (:- module(...))", str(self.rules), 1
+            )
         self.module: str = module
         self.feature_timeout = feature_timeout
+        self._interned: dict[int, Any] = {}  # relrl's per-process numbering of ground terms
         problems = self.prolog.query_once(_rel("check_domain", module, Var("P")))
         if problems and problems["P"]:
             raise PrologLoadError(
                 "domain declarations are incomplete: " + ", ".join(show(p) for p in problems["P"]),
-                str(self.rules), None,
+                str(self.rules),
+                None,
             )
         self.learned: LearnedFile | None = None
+        # The engine is per process: start from the rules file's own r-actions only.
+        self.reset_learned()
         if learned is not None:
             self.attach_learned(learned)
 
@@ -115,47 +126,65 @@ class Domain:
             head = t("r_action", *[Var(f"A{i}") for i in range(arity)])
             from_rules = t("clause_property", Var("Ref"), t("file", str(self.rules)))
             self.prolog.query_once(
-                t("forall",
-                  t(",", t("clause", qualified(self.module, head), Var("_"), Var("Ref")),
-                    t("\\+", from_rules)),
-                  t("erase", Var("Ref")))
+                t(
+                    "forall",
+                    t(
+                        ",",
+                        t("clause", qualified(self.module, head), Var("_"), Var("Ref")),
+                        t("\\+", from_rules),
+                    ),
+                    t("erase", Var("Ref")),
+                )
             )
 
     # -- the hot path ---------------------------------------------------------------------
     def rstate(self, kind: str, state: Any) -> RState:
         """The r-state of a ground ``state`` term for ``kind``."""
-        res = self.prolog.query_once(_rel("rstate", self.module, kind, state, Var("R")),
-                                     timeout=self.feature_timeout)
+        res = self.prolog.query_once(
+            _rel("rstate", self.module, kind, state, Var("R")), timeout=self.feature_timeout
+        )
         assert res is not None  # rstate/4 is det or raises
         return to_key(res["R"])
 
     def rstate_and_actions(self, kind: str, state: Any) -> tuple[RState, dict[int, list[Any]]]:
         """The r-state and every applicable r-action id with its ground instantiations."""
-        res = self.prolog.query_once(
-            _rel("rstate_and_actions", self.module, kind, state, Var("R"), Var("A")),
-            timeout=self.feature_timeout,
+        r, ids, actions = self.prolog.view(self.module, kind, state, timeout=self.feature_timeout)
+        interned = self._interned
+        if r not in interned or any(n not in interned for ns in actions for n in ns):
+            self._fetch_interned({r, *(n for ns in actions for n in ns)} - interned.keys())
+        return interned[r], {
+            i: [interned[n] for n in ns] for i, ns in zip(ids, actions, strict=True)
+        }
+
+    def _fetch_interned(self, numbers: set[int]) -> None:
+        rows = self.prolog.query_all(
+            t(",", t("member", Var("N"), sorted(numbers)), _rel("interned", Var("N"), Var("T")))
         )
-        assert res is not None
-        return to_key(res["R"]), {p.args[0]: list(p.args[1]) for p in res["A"]}
+        for row in rows:
+            value = row["T"]
+            self._interned[row["N"]] = to_key(value) if isinstance(value, list) else value
 
     def applicable(self, kind: str, state: Any) -> dict[int, list[Any]]:
         """Applicable r-action ids of ``kind`` in ``state`` with their instantiations."""
-        res = self.prolog.query_once(_rel("applicable", self.module, kind, state, Var("A")),
-                                     timeout=self.feature_timeout)
+        res = self.prolog.query_once(
+            _rel("applicable", self.module, kind, state, Var("A")), timeout=self.feature_timeout
+        )
         assert res is not None
         return {p.args[0]: list(p.args[1]) for p in res["A"]}
 
     def covering(self, kind: str, state: Any, action: Any) -> int | None:
         """The smallest r-action id that has ``action`` among its instantiations in ``state``."""
         res = self.prolog.query_once(
-            _rel("covering_r_action", self.module, kind, state, action, Var("Id")))
+            _rel("covering_r_action", self.module, kind, state, action, Var("Id"))
+        )
         return None if res is None else int(res["Id"])
 
     # -- induction ------------------------------------------------------------------------
     def induce(self, kind: str, state: Any, action: Any, provenance: str = "") -> Induced:
         """Behavioural cloning of one frame: a new r-action unless ``action`` is covered."""
         res = self.prolog.query_once(
-            _rel("induce_text", self.module, kind, state, action, Var("R")))
+            _rel("induce_text", self.module, kind, state, action, Var("R"))
+        )
         assert res is not None
         result: Term = res["R"]
         if result.name == "existing":
@@ -163,8 +192,10 @@ class Domain:
         rid = int(result.args[0])
         text = str(result.args[1])
         if self.learned is not None:
-            self.learned.add(f"r-action {rid}, kind {kind}" +
-                             (f", from {provenance}" if provenance else ""), text)
+            self.learned.add(
+                f"r-action {rid}, kind {kind}" + (f", from {provenance}" if provenance else ""),
+                text,
+            )
         return Induced(rid, True, text)
 
     def _clause_text(self, clause: Any) -> str:
@@ -182,15 +213,16 @@ class Domain:
                 rid = clause.args[0].args[0]
                 self.learned.entries.append(
                     f"% r-action {rid}, kind {kind}, generated (all r-actions)\n"
-                    + self._clause_text(clause))
+                    + self._clause_text(clause)
+                )
             self.learned.save()
         return len(clauses)
 
     def r_action_ids(self, kind: str | None = None) -> list[int]:
         """Ids of the r-actions of ``kind`` (all kinds when None)."""
         res = self.prolog.query_once(
-            _rel("r_action_ids", self.module, kind if kind is not None else Var("_"),
-              Var("Ids")))
+            _rel("r_action_ids", self.module, kind if kind is not None else Var("_"), Var("Ids"))
+        )
         assert res is not None
         return [int(i) for i in res["Ids"]]
 
@@ -208,15 +240,19 @@ class Domain:
         """The chapter's consistency condition checked on sampled ``states``."""
         res = self.prolog.query_once(
             _rel("consistency", self.module, kind, list(states), Var("V")),
-            timeout=self.feature_timeout)
+            timeout=self.feature_timeout,
+        )
         assert res is not None
-        return [Violation(to_key(v.args[0]), int(v.args[1]), int(v.args[2]), int(v.args[3]))
-                for v in res["V"]]
+        return [
+            Violation(to_key(v.args[0]), int(v.args[1]), int(v.args[2]), int(v.args[3]))
+            for v in res["V"]
+        ]
 
     def policy_facts_text(self, entries: Iterable[Term]) -> str:
         """Consultable text of ``q/3`` and ``best_r_action/2`` facts for this domain."""
         res = self.prolog.query_once(
-            _rel("policy_facts_text", self.module, list(entries), Var("T")))
+            _rel("policy_facts_text", self.module, list(entries), Var("T"))
+        )
         assert res is not None
         return str(res["T"])
 

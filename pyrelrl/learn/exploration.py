@@ -23,8 +23,9 @@ class UniformChooser:
     def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
         return ids[int(rng.integers(len(ids)))]
 
-    def step(self, r: float, s2: RState, ids2: Sequence[int], done: bool,
-             rng: np.random.Generator) -> int | None:
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None:
         return None if done or not ids2 else ids2[int(rng.integers(len(ids2)))]
 
 
@@ -38,11 +39,18 @@ class ExplorationReport:
     converged: bool = False
 
 
-def explore(env: RelationalEnv, domain: Domain, teacher: Teacher, *, seed: int,
-            patience: int = 20, max_episodes: int = 500, max_steps: int = 100_000,
-            progress: bool = False,
-            on_episode: Callable[[int, ExplorationReport], None] | None = None,
-            ) -> ExplorationReport:
+def explore(
+    env: RelationalEnv,
+    domain: Domain,
+    teacher: Teacher,
+    *,
+    seed: int,
+    patience: int = 20,
+    max_episodes: int = 500,
+    max_steps: int = 100_000,
+    progress: bool = False,
+    on_episode: Callable[[int, ExplorationReport], None] | None = None,
+) -> ExplorationReport:
     """Run exploratory episodes until ``patience`` consecutive ones add no r-action.
 
     The r-action to apply is chosen uniformly among the applicable ones (a learner with
@@ -54,9 +62,16 @@ def explore(env: RelationalEnv, domain: Domain, teacher: Teacher, *, seed: int,
     bar = Progress(max_episodes, "exploring", enabled=progress)
     for episode in range(max_episodes):
         rng = np.random.default_rng([seed, episode, 2])
-        result = run_episode(env, domain, agents, rng, seed=_episode_seed(seed, episode),
-                             teacher=teacher, max_steps=max_steps,
-                             provenance=f"exploration episode {episode}")
+        result = run_episode(
+            env,
+            domain,
+            agents,
+            rng,
+            seed=_episode_seed(seed, episode),
+            teacher=teacher,
+            max_steps=max_steps,
+            provenance=f"exploration episode {episode}",
+        )
         new = sum(result.induced.values())
         for k, n in result.induced.items():
             report.induced[k] += n

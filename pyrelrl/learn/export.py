@@ -32,12 +32,16 @@ def export_policy(domain: Domain, tables: Mapping[str, QTable], folder: str | Pa
     """Write ``policy.pl`` and ``qtable.json`` into ``folder`` (each atomically)."""
     folder = Path(folder)
     text = domain.policy_facts_text(policy_entries(tables))
-    header = (f"%  Policy learned by pyrelrl for domain module {domain.module}.\n"
-              f"%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and\n"
-              f"%  {LEARNED_FILE}, then ask relrl:best_action(Domain, Kind, State, Id, Moves).\n")
+    header = (
+        f"%  Policy learned by pyrelrl for domain module {domain.module}.\n"
+        f"%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and\n"
+        f"%  {LEARNED_FILE}, then ask relrl:best_action(Domain, Kind, State, Id, Moves).\n"
+    )
     atomic_write_text(folder / POLICY_FILE, header + text)
-    atomic_write_text(folder / QTABLE_FILE,
-                      json.dumps({k: q.to_json() for k, q in sorted(tables.items())}, indent=1))
+    atomic_write_text(
+        folder / QTABLE_FILE,
+        json.dumps({k: q.to_json() for k, q in sorted(tables.items())}, indent=1),
+    )
 
 
 def load_tables(folder: str | Path) -> dict[str, QTable]:

@@ -27,8 +27,9 @@ class RelationalEnv(Protocol):
         """Start an episode; return (state term, info)."""
         ...
 
-    def step(self, actions: Mapping[str, Any]) -> tuple[Any, float | Mapping[str, float], bool,
-                                                        bool, dict[str, Any]]:
+    def step(
+        self, actions: Mapping[str, Any]
+    ) -> tuple[Any, float | Mapping[str, float], bool, bool, dict[str, Any]]:
         """Apply one primitive action per kind; return (state, reward, terminated, truncated,
         info). The reward may be one number for all kinds or one per kind."""
         ...
@@ -37,8 +38,9 @@ class RelationalEnv(Protocol):
 class Teacher(Protocol):
     """Someone (a scripted expert or a person) who can say what to do in a state."""
 
-    def advise(self, kind: str, state: Any, rstate: RState,
-               applicable: Mapping[int, list[Any]]) -> Any | None:
+    def advise(
+        self, kind: str, state: Any, rstate: RState, applicable: Mapping[int, list[Any]]
+    ) -> Any | None:
         """A primitive action for ``kind``; asked whenever no r-action applies, and also
         allowed to intervene (return an action) when some do. ``None`` means no advice."""
         ...
@@ -62,10 +64,18 @@ def choose_instance(actions: list[Any], rng: np.random.Generator) -> Any:
     return actions[0] if len(actions) == 1 else actions[int(rng.integers(len(actions)))]
 
 
-def run_episode(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent],
-                rng: np.random.Generator, *, seed: int | None = None,
-                no_action_reward: float = -10.0, max_steps: int = 100_000,
-                teacher: Teacher | None = None, provenance: str = "") -> EpisodeResult:
+def run_episode(
+    env: RelationalEnv,
+    domain: Domain,
+    agents: Mapping[str, Agent],
+    rng: np.random.Generator,
+    *,
+    seed: int | None = None,
+    no_action_reward: float = -10.0,
+    max_steps: int = 100_000,
+    teacher: Teacher | None = None,
+    provenance: str = "",
+) -> EpisodeResult:
     """Play one episode with one agent per kind; learn when the agents' ``learning`` is on.
 
     When a kind has no applicable r-action the teacher (if any) is asked and a new r-action
@@ -73,8 +83,11 @@ def run_episode(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent],
     ``no_action_reward`` and the episode ends (the chapter's -10).
     """
     kinds = tuple(agents)
-    out = EpisodeResult(reward=dict.fromkeys(kinds, 0.0), no_action=dict.fromkeys(kinds, 0),
-                        induced=dict.fromkeys(kinds, 0))
+    out = EpisodeResult(
+        reward=dict.fromkeys(kinds, 0.0),
+        no_action=dict.fromkeys(kinds, 0),
+        induced=dict.fromkeys(kinds, 0),
+    )
     state, info = env.reset(seed=seed)
     chosen: dict[str, int | None] = {}
     views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
@@ -129,8 +142,15 @@ def run_episode(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent],
         views = next_views
 
 
-def _view(domain: Domain, kind: str, state: Any, teacher: Teacher | None, out: EpisodeResult,
-          provenance: str, step: int) -> tuple[RState, dict[int, list[Any]]]:
+def _view(
+    domain: Domain,
+    kind: str,
+    state: Any,
+    teacher: Teacher | None,
+    out: EpisodeResult,
+    provenance: str,
+    step: int,
+) -> tuple[RState, dict[int, list[Any]]]:
     s, app = domain.rstate_and_actions(kind, state)
     if teacher is None:
         return s, app

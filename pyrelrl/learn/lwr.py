@@ -19,8 +19,14 @@ from pyrelrl.learn.domain import RState
 class LWRDatabase:
     """Registers grouped by r-state, queried by locally weighted (linear) regression."""
 
-    def __init__(self, scale: Sequence[float], *, ridge: float = 1e-3, linear: bool = True,
-                 min_weight: float = 1e-6) -> None:
+    def __init__(
+        self,
+        scale: Sequence[float],
+        *,
+        ridge: float = 1e-3,
+        linear: bool = True,
+        min_weight: float = 1e-6,
+    ) -> None:
         self.scale = np.asarray(scale, dtype=float)
         if np.any(self.scale <= 0):
             raise ValueError("LWR feature scales must be positive")
@@ -76,8 +82,14 @@ class LWRDatabase:
     def to_json(self) -> list[dict]:
         from pyrelrl.learn.qtable import term_to_json
 
-        return [{"rstate": term_to_json(list(s)), "x": np.stack(self._x[s]).tolist(),
-                 "y": np.stack(self._y[s]).tolist()} for s in sorted(self._x, key=repr)]
+        return [
+            {
+                "rstate": term_to_json(list(s)),
+                "x": np.stack(self._x[s]).tolist(),
+                "y": np.stack(self._y[s]).tolist(),
+            }
+            for s in sorted(self._x, key=repr)
+        ]
 
     @classmethod
     def from_json(cls, data: list[dict], scale: Sequence[float], **kw: float) -> LWRDatabase:

@@ -56,8 +56,10 @@ class QTable:
 
     # -- serialisation --------------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
-        rows = [[term_to_json(list(s)), a, q] for (s, a), q in
-                sorted(self.values.items(), key=lambda kv: (repr(kv[0][0]), kv[0][1]))]
+        rows = [
+            [term_to_json(list(s)), a, q]
+            for (s, a), q in sorted(self.values.items(), key=lambda kv: (repr(kv[0][0]), kv[0][1]))
+        ]
         return {"initial": self.initial, "entries": rows}
 
     @classmethod

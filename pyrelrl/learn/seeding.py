@@ -21,8 +21,15 @@ class Transition:
     done: bool
 
 
-def seed_q(domain: Domain, tables: Mapping[str, QTable], episodes: Iterable[Sequence[Transition]],
-           *, alpha: float = 0.1, gamma: float = 0.9, sweeps: int = 1) -> dict[str, int]:
+def seed_q(
+    domain: Domain,
+    tables: Mapping[str, QTable],
+    episodes: Iterable[Sequence[Transition]],
+    *,
+    alpha: float = 0.1,
+    gamma: float = 0.9,
+    sweeps: int = 1,
+) -> dict[str, int]:
     """Apply the one-step Q-learning update to every expert transition, ``sweeps`` times,
     each episode replayed backwards so that rewards flow to earlier steps in one sweep.
 

@@ -40,21 +40,34 @@ class TrainResult:
 
 
 def summarise(result: EpisodeResult) -> dict[str, Any]:
-    row: dict[str, Any] = {"steps": result.steps,
-                           "reward": {k: round(v, 6) for k, v in result.reward.items()},
-                           "no_action": sum(result.no_action.values())}
+    row: dict[str, Any] = {
+        "steps": result.steps,
+        "reward": {k: round(v, 6) for k, v in result.reward.items()},
+        "no_action": sum(result.no_action.values()),
+    }
     for k, v in result.info.items():
         if isinstance(v, bool | int | float | str):
             row[k] = v
     return row
 
 
-def train(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent], *, episodes: int,
-          seed: int, checkpoint_dir: str | Path | None = None, checkpoint_every: int = 100,
-          resume: bool = False, progress: bool = True, max_steps: int = 100_000,
-          no_action_reward: float = -10.0, teacher: Teacher | None = None,
-          metric: Callable[[dict[str, Any]], float] | None = None,
-          label: str = "training") -> TrainResult:
+def train(
+    env: RelationalEnv,
+    domain: Domain,
+    agents: Mapping[str, Agent],
+    *,
+    episodes: int,
+    seed: int,
+    checkpoint_dir: str | Path | None = None,
+    checkpoint_every: int = 100,
+    resume: bool = False,
+    progress: bool = True,
+    max_steps: int = 100_000,
+    no_action_reward: float = -10.0,
+    teacher: Teacher | None = None,
+    metric: Callable[[dict[str, Any]], float] | None = None,
+    label: str = "training",
+) -> TrainResult:
     """Train ``agents`` (one per kind) for ``episodes`` episodes.
 
     With ``checkpoint_dir``, Q-tables, learned clauses and history are saved every
@@ -70,10 +83,17 @@ def train(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent], *, ep
     bar = Progress(episodes, label, enabled=progress, start=start)
     recent: list[float] = []
     for episode in range(start, episodes):
-        result = run_episode(env, domain, agents, episode_rng(seed, episode),
-                             seed=episode_seed(seed, episode), max_steps=max_steps,
-                             no_action_reward=no_action_reward, teacher=teacher,
-                             provenance=f"training episode {episode}")
+        result = run_episode(
+            env,
+            domain,
+            agents,
+            episode_rng(seed, episode),
+            seed=episode_seed(seed, episode),
+            max_steps=max_steps,
+            no_action_reward=no_action_reward,
+            teacher=teacher,
+            provenance=f"training episode {episode}",
+        )
         row = summarise(result)
         out.history.append(row)
         if metric is not None:
@@ -88,20 +108,26 @@ def train(env: RelationalEnv, domain: Domain, agents: Mapping[str, Agent], *, ep
     return out
 
 
-def _snapshot(done: int, seed: int, domain: Domain, agents: Mapping[str, Agent],
-              out: TrainResult) -> dict[str, Any]:
+def _snapshot(
+    done: int, seed: int, domain: Domain, agents: Mapping[str, Agent], out: TrainResult
+) -> dict[str, Any]:
     learned = None
     if domain.learned is not None:
         learned = {"path": str(domain.learned.path), "entries": list(domain.learned.entries)}
-    return {"episode": done, "seed": seed,
-            "rng": "per-episode: default_rng([seed, episode, 1]); env seed from "
-                   "SeedSequence([seed, episode, 0])",
-            "tables": {k: a.q.to_json() for k, a in agents.items()},
-            "learned": learned, "history": out.history}
+    return {
+        "episode": done,
+        "seed": seed,
+        "rng": "per-episode: default_rng([seed, episode, 1]); env seed from "
+        "SeedSequence([seed, episode, 0])",
+        "tables": {k: a.q.to_json() for k, a in agents.items()},
+        "learned": learned,
+        "history": out.history,
+    }
 
 
-def _restore(state: dict[str, Any], domain: Domain, agents: Mapping[str, Agent],
-             out: TrainResult) -> int:
+def _restore(
+    state: dict[str, Any], domain: Domain, agents: Mapping[str, Agent], out: TrainResult
+) -> int:
     for k, a in agents.items():
         a.q = QTable.from_json(state["tables"][k])
     learned = state.get("learned")

@@ -52,8 +52,9 @@ class GridEnv:
         return self.state(), reward, reached, truncated, {"success": reached, "steps": self.t}
 
 
-def expert_move(pos: tuple[int, int], goal: tuple[int, int], rng: np.random.Generator,
-                noise: float = 0.0) -> Term:
+def expert_move(
+    pos: tuple[int, int], goal: tuple[int, int], rng: np.random.Generator, noise: float = 0.0
+) -> Term:
     """A scripted expert: close the x gap first, then y; with ``noise`` a random move."""
     if noise and rng.random() < noise:
         return Term("move", list(MOVES)[int(rng.integers(4))])
