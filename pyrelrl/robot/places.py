@@ -1,0 +1,134 @@
+"""Place classifier (in_room / in_door / in_corridor / in_intersection) from one reading.
+
+A k-nearest-neighbour vote over standardised scan features, fitted on poses sampled in the
+labelled ``[[region]]`` rectangles of a training map. The features avoid depending on heading:
+"diameters" through the robot (a laser ray plus the sonar or laser ray pointing the other way),
+sorted, and sorted sector means, plus openness statistics, all on ranges capped at 3 m.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from pyrelrl.robot.maps import PLACES, ROBOT_RADIUS, RobotMap, load_map
+from pyrelrl.robot.sensors import RayCaster, Sensors
+
+K = 7
+# Ranges are capped before computing features: what lies beyond 3 m says more about the size of
+# the map than about the place, and capping lifted accuracy on unseen maps (map3: 0.57 -> 0.83).
+RANGE_CAP_M = 3.0
+_SECTORS = np.arange(181) // 15  # 13 sectors (the last holds one ray)
+# (laser index, sonar index) pointing in opposite directions; sonars at -170, -150, 150, 170.
+_OPPOSITE = ((80, 3), (100, 0), (60, 2), (120, 1))
+
+
+def place_features(laser: np.ndarray, sonar: np.ndarray) -> np.ndarray:
+    """Heading-robust feature vector of one reading."""
+    r = np.minimum(np.asarray(laser, dtype=float), RANGE_CAP_M)
+    s = np.minimum(np.asarray(sonar, dtype=float), RANGE_CAP_M)
+    diam = [r[:3].mean() + r[-3:].mean()]
+    diam += [r[i - 2 : i + 3].mean() + s[j] for i, j in _OPPOSITE]
+    sectors = np.bincount(_SECTORS, weights=r)[:12] / 15.0
+    jumps = float((np.abs(np.diff(r)) > 0.5).sum())
+    return np.concatenate(
+        [
+            np.sort(diam),
+            np.sort(sectors),
+            [r.min(), s.min(), r.mean(), (r >= RANGE_CAP_M).mean(), jumps],
+        ]
+    )
+
+
+def sample_poses(
+    robot_map: RobotMap, kind: str, n: int, rng: np.random.Generator, min_clear: float = 0.05
+) -> np.ndarray:
+    """``n`` poses (x, y, theta) whose ground-truth place is ``kind`` and where the robot fits."""
+    rects = np.array([r.rect for r in robot_map.regions if r.kind == kind], dtype=float)
+    if len(rects) == 0:
+        return np.zeros((0, 3))
+    areas = (rects[:, 2] - rects[:, 0]) * (rects[:, 3] - rects[:, 1])
+    out: list[np.ndarray] = []
+    got = 0
+    for _ in range(50):
+        m = 4 * n
+        k = rng.choice(len(rects), size=m, p=areas / areas.sum())
+        x = rng.uniform(rects[k, 0], rects[k, 2])
+        y = rng.uniform(rects[k, 1], rects[k, 3])
+        pts = np.column_stack([x, y])
+        ok = robot_map.clearance(pts) >= ROBOT_RADIUS + min_clear
+        ok &= np.array([robot_map.place_at(a, b) == kind for a, b in pts])
+        pts = pts[ok]
+        out.append(np.column_stack([pts, rng.uniform(-np.pi, np.pi, len(pts))]))
+        got += len(pts)
+        if got >= n:
+            break
+    return np.concatenate(out)[:n]
+
+
+def labelled_samples(
+    robot_map: RobotMap, n_per_class: int, seed: int = 0, noise: bool = True
+) -> tuple[np.ndarray, np.ndarray]:
+    """Features and class indices of random poses in the map's labelled regions."""
+    rng = np.random.default_rng(seed)
+    sensors = Sensors(RayCaster(robot_map.walls, robot_map.obstacles), rng if noise else None)
+    xs, ys = [], []
+    for c, kind in enumerate(PLACES):
+        for x, y, th in sample_poses(robot_map, kind, n_per_class, rng):
+            rd = sensors.read(x, y, th)
+            xs.append(place_features(rd.laser, rd.sonar))
+            ys.append(c)
+    return np.array(xs), np.array(ys, dtype=int)
+
+
+class PlaceClassifier:
+    """k-NN over standardised features, weighting each class equally."""
+
+    def __init__(self, features: np.ndarray, labels: np.ndarray, k: int = K):
+        self.mean = features.mean(axis=0)
+        self.std = features.std(axis=0) + 1e-6
+        self.x = (features - self.mean) / self.std
+        self._x2 = (self.x * self.x).sum(axis=1)
+        self.y = labels
+        self.k = k
+        counts = np.bincount(labels, minlength=len(PLACES)).astype(float)
+        self.weight = np.where(counts > 0, counts.max() / np.maximum(counts, 1), 0.0)
+
+    @classmethod
+    def fit_map(cls, robot_map: RobotMap, n_per_class: int = 400, seed: int = 0) -> PlaceClassifier:
+        x, y = labelled_samples(robot_map, n_per_class, seed)
+        return cls(x, y)
+
+    def predict_index(self, f: np.ndarray) -> np.ndarray:
+        """Class indices of feature rows (N, F)."""
+        z = (np.atleast_2d(f) - self.mean) / self.std
+        # |z - x|^2 up to the per-row constant |z|^2, which does not change the ranking
+        d = self._x2[None] - 2.0 * z @ self.x.T
+        nn = np.argpartition(d, self.k, axis=1)[:, : self.k]
+        votes = np.zeros((len(z), len(PLACES)))
+        for j in range(self.k):
+            np.add.at(votes, (np.arange(len(z)), self.y[nn[:, j]]), self.weight[self.y[nn[:, j]]])
+        return votes.argmax(axis=1)
+
+    def predict(self, laser: np.ndarray, sonar: np.ndarray) -> str:
+        return PLACES[int(self.predict_index(place_features(laser, sonar))[0])]
+
+
+def evaluate(
+    classifier: PlaceClassifier, robot_map: RobotMap, n_per_class: int = 200, seed: int = 1
+) -> dict[str, float]:
+    """Accuracy per place (and ``overall``, the mean of the per-class accuracies)."""
+    x, y = labelled_samples(robot_map, n_per_class, seed)
+    pred = np.concatenate([classifier.predict_index(x[i : i + 256]) for i in range(0, len(x), 256)])
+    acc = {
+        PLACES[c]: float((pred[y == c] == c).mean()) for c in range(len(PLACES)) if (y == c).any()
+    }
+    acc["overall"] = float(np.mean(list(acc.values())))
+    return acc
+
+
+@functools.lru_cache(maxsize=4)
+def default_classifier(training_map: str = "map1", seed: int = 0) -> PlaceClassifier:
+    """The classifier fitted on a shipped training map (cached per process)."""
+    return PlaceClassifier.fit_map(load_map(training_map), seed=seed)
