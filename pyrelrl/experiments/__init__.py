@@ -1,0 +1,1 @@
+"""Running many trials: parallel sweeps with one Prolog engine per worker process."""
