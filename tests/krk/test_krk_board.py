@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import random
 
-import krk_naive
+from tests.krk import krk_naive
 import pytest
 
 from pyrelrl.errors import InputError

@@ -6,7 +6,7 @@ import csv
 import time
 from pathlib import Path
 
-import krk_naive
+from tests.krk import krk_naive
 import numpy as np
 import pytest
 

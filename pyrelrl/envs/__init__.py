@@ -1,0 +1,1 @@
+"""Gymnasium views of relational environments (optional extra ``gym``)."""
