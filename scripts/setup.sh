@@ -20,10 +20,18 @@ pick_python() {
 
 PYTHON=$(pick_python) || { log "Python >= 3.11 is required"; exit 1; }
 
-# A system Python needs Debian's venv and headers packages; pyenv/other builds carry their own.
-if ! "$PYTHON" -c 'import ensurepip, venv' >/dev/null 2>&1; then
-  log "installing python3-venv"
-  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv python3-dev
+# janus-swi compiles a C extension: it needs a compiler and the Python headers. A system
+# Python needs Debian's venv and headers packages; pyenv and similar builds carry their own.
+need=()
+"$PYTHON" -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
+"$PYTHON" -c 'import os, sysconfig, sys
+sys.exit(0 if os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")) else 1)' \
+  || need+=(python3-dev)
+command -v gcc >/dev/null 2>&1 || need+=(build-essential)
+if [ ${#need[@]} -gt 0 ]; then
+  log "installing ${need[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
 fi
 
 SWIPL_BIN=$(bash scripts/setup-swipl.sh | tail -n 1)
