@@ -133,3 +133,22 @@ def test_injection_is_data(prolog, tmp_path: Path, text: str):
     length = prolog.query_once(t("atom_length", payload, Y))
     assert length == {"Y": len(payload)}
     assert not canary.exists()
+
+
+def test_library_modules_and_threads(prolog):
+    prolog.use_library("clpfd")
+    assert prolog.query_once(t("#=", t("+", X, 2), 5)) == {"X": 3}
+    import threading
+
+    errors = []
+
+    def other():
+        try:
+            prolog.query_once(t("true"))
+        except RuntimeError as e:
+            errors.append(str(e))
+
+    th = threading.Thread(target=other)
+    th.start()
+    th.join()
+    assert errors and "processes" in errors[0]

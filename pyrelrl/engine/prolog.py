@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -82,6 +83,7 @@ class Prolog:
 
     def __init__(self, backend: str) -> None:
         self.backend_name = backend
+        self._owner = threading.get_ident()
         if backend == "janus":
             _load_bridge_with_janus()
             self._backend = _make_backend(backend)
@@ -161,6 +163,7 @@ class Prolog:
         a learner, through each backend's fast path (errors are re-raised as usual)."""
         from pyrelrl.engine.janus_backend import FastPathError
 
+        self._check_thread()
         goal = qualified("relrl", t("view", domain, kind, state, Var("R"), Var("I"), Var("A")))
         if not timeout:
             try:
@@ -176,7 +179,18 @@ class Prolog:
     def _goal(goal: PlValue, module: str | None) -> PlValue:
         return qualified(module, goal) if module else goal
 
+    def _check_thread(self) -> None:
+        if threading.get_ident() != self._owner:
+            raise RuntimeError("pyrelrl's Prolog engine is used only from the thread that "
+                               "created it; use processes (pyrelrl.experiments.sweep) for "
+                               "parallel work")
+
+    def use_library(self, name: str) -> None:
+        """Load ``library(Name)`` (e.g. ``"clpfd"``) into ``user``."""
+        self.query_once(t("use_module", t("library", name)))
+
     def _call(self, goal: PlValue, mode: str, time_limit: float) -> Any:
+        self._check_thread()
         result = self._backend.run(goal, mode, float(time_limit))
         if result == "fail":
             return None
