@@ -42,6 +42,7 @@ kind. Ids are unique within a domain across kinds.
 
 :- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
 :- use_module(library(lists), [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2]).
+:- use_module(library(ordsets), [ord_subset/2]).
 :- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 
@@ -81,17 +82,136 @@ single_value(Vs, MF, S, _) :-
 %   where Actions is the sorted list of its ground instantiations in State.
 
 applicable(M, K, S, Applicable) :-
-    findall(Id-A, solution(M, K, S, Id, A), Pairs0),
+    rstate(M, K, S, RS),
+    applicable_in(M, K, S, RS, Applicable).
+
+applicable_in(M, K, S, RS, Applicable) :-
+    findall(Id-A, solution(M, K, S, RS, Id, A), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Applicable).
 
-solution(M, K, S, Id, A) :-
-    (   current_predicate(M:r_action/4),
-        M:r_action(Id, K, S, A)
-    ;   current_predicate(M:r_action/5),
-        M:r_action(Id, K, S, A, _)
+%   solution(+M, +K, +S, +RS, -Id, ?A) is nondet.
+%
+%   The r-actions of Kind whose clause bodies start with feature goals on the state are kept
+%   in an index (see compile_kind/3): their preconditions are checked against the r-state,
+%   which is computed once, and only the rest of the body (the generalized action and any
+%   postconditions) is called. Everything else calls the clause as it stands. The answers
+%   are the same as calling every r_action clause; only fewer feature goals run.
+
+solution(M, K, S, RS, Id, A) :-
+    compiled(M, K),
+    (   term_hash(RS, H),
+        exact_(H, M, K, RS, Id, Rest)
+    ;   subset_(M, K, Pre, Id, Rest),
+        ord_subset(Pre, RS)
+    ;   general_(M, K, Id, Rest)
     ),
+    run_rest(Rest, M, S, A),
     ground(A).
+
+run_rest(rest4(S, A, Goal), M, S, A) :-
+    call(M:Goal).
+run_rest(rest5(S, A, _, Goal), M, S, A) :-
+    call(M:Goal).
+
+:- dynamic exact_/6, subset_/5, general_/4, compiled_gen_/3.
+
+compiled(M, K) :-
+    generation(M, Gen),
+    (   compiled_gen_(M, K, Gen0)
+    ->  (   Gen0 == Gen
+        ->  true
+        ;   compile_kind(M, K, Gen)
+        )
+    ;   compile_kind(M, K, Gen)
+    ).
+
+generation(M, g(G4, G5, GF)) :-
+    predicate_generation(M, r_action, 4, G4),
+    predicate_generation(M, r_action, 5, G5),
+    predicate_generation(M, feature, 2, GF).
+
+predicate_generation(M, Name, Arity, G) :-
+    functor(H, Name, Arity),
+    (   predicate_property(M:H, number_of_clauses(N)),
+        predicate_property(M:H, last_modified_generation(G0))
+    ->  G = N-G0
+    ;   G = none
+    ).
+
+compile_kind(M, K, Gen) :-
+    retractall(exact_(_, M, K, _, _, _)),
+    retractall(subset_(M, K, _, _, _)),
+    retractall(general_(M, K, _, _)),
+    retractall(compiled_gen_(M, K, _)),
+    findall(F, M:feature(K, F), Fs0),
+    sort(Fs0, Fs),
+    (   current_predicate(M:r_action/4)
+    ->  forall(clause(M:r_action(Id, K, S, A), Body),
+               compile_clause(M, K, Fs, Id, S, rest4(S, A, Rest), Rest, Body))
+    ;   true
+    ),
+    (   current_predicate(M:r_action/5)
+    ->  forall(clause(M:r_action(Id, K, S, A, S2), Body),
+               compile_clause(M, K, Fs, Id, S, rest5(S, A, S2, Rest), Rest, Body))
+    ;   true
+    ),
+    assertz(compiled_gen_(M, K, Gen)).
+
+compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body) :-
+    conj_list(Body, Goals),
+    (   integer(Id),
+        var(S),
+        \+ memberchk(!, Goals),
+        pre_goals(Goals, M, S, Fs, Pre0, RestGoals)
+    ->  list_conj(RestGoals, Rest),
+        sort(Pre0, Pre),
+        (   exact_pre(Pre, Fs)
+        ->  term_hash(Pre, H),
+            assertz(exact_(H, M, K, Pre, Id, RestTerm))
+        ;   assertz(subset_(M, K, Pre, Id, RestTerm))
+        )
+    ;   (   RestTerm = rest4(S, A, _)
+        ->  General = rest4(S, A, r_action(Id, K, S, A))
+        ;   RestTerm = rest5(S, A, S2, _),
+            General = rest5(S, A, S2, r_action(Id, K, S, A, S2))
+        ),
+        assertz(general_(M, K, Id, General))
+    ).
+
+conj_list(Body, Goals) :-
+    (   nonvar(Body), Body = (A, B)
+    ->  conj_list(A, GA),
+        conj_list(B, GB),
+        append(GA, GB, Goals)
+    ;   Body == true
+    ->  Goals = []
+    ;   Goals = [Body]
+    ).
+
+% The leading goals F(S, Value) with F a feature of the kind and Value ground.
+pre_goals([G0|Gs], M, S, Fs, [Atom|Pre], Rest) :-
+    strip_module_of(G0, M, G),
+    compound(G),
+    compound_name_arguments(G, F, [S0, V]),
+    S0 == S,
+    ground(V),
+    memberchk(F, Fs),
+    !,
+    Atom =.. [F, V],
+    pre_goals(Gs, M, S, Fs, Pre, Rest).
+pre_goals(Gs, _, _, _, [], Gs).
+
+strip_module_of(G0, M, G) :-
+    (   nonvar(G0), G0 = M1:G1, M1 == M
+    ->  G = G1
+    ;   G = G0
+    ).
+
+% Preconditions that name every feature of the kind once fix the whole r-state.
+exact_pre(Pre, Fs) :-
+    findall(F, (member(A, Pre), functor(A, F, 1)), Names),
+    msort(Names, Fs).
 
 %!  rstate_and_actions(+Domain, +Kind, +State, -RState, -Applicable) is det.
 %
@@ -99,7 +219,7 @@ solution(M, K, S, Id, A) :-
 
 rstate_and_actions(M, K, S, RState, Applicable) :-
     rstate(M, K, S, RState),
-    applicable(M, K, S, Applicable).
+    applicable_in(M, K, S, RState, Applicable).
 
 %!  view(+Domain, +Kind, +State, -RStateNo, -Ids, -ActionNos) is det.
 %
@@ -141,15 +261,14 @@ interned(N, T) :-
 %   in State.
 
 covering_r_action(M, K, S, A, Id) :-
-    aggregate_all(min(I), solution_for(M, K, S, A, I), Id),
+    rstate(M, K, S, RS),
+    aggregate_all(min(I), solution_for(M, K, S, RS, A, I), Id),
     integer(Id).
 
-solution_for(M, K, S, A, Id) :-
-    (   current_predicate(M:r_action/4),
-        M:r_action(Id, K, S, A1),
-        A1 =@= A
-    ;   current_predicate(M:r_action/5),
-        M:r_action(Id, K, S, A1, _),
+solution_for(M, K, S, RS, A, Id) :-
+    (   ground(A)
+    ->  solution(M, K, S, RS, Id, A)
+    ;   solution(M, K, S, RS, Id, A1),
         A1 =@= A
     ).
 

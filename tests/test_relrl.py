@@ -214,3 +214,35 @@ def test_domain_declaration_problems_are_reported(prolog, backend, tmp_path):
     assert "undefined_feature(k, missing_feature/2)" in str(info.value)
     assert "not_dynamic(r_action/4)" in str(info.value)
     assert info.value.path == str(rules)
+
+
+def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
+    """relrl indexes r-actions whose bodies start with feature goals; the answers must be
+    exactly those of calling each r_action clause (exact, partial and general bodies)."""
+    from pyrelrl.engine import Var
+
+    S, A = Var("S"), Var("A")
+    toy.all_r_actions("nav")
+    for x in range(6):
+        toy.induce("navp", grid(x, 2, 3, 3), move("north"))
+    # partial preconditions, a non-feature goal, and a cut: every shape of body
+    partial = t(":-", t("r_action", 200, "nav", S, move("north")), t("goal_y", S, "north"))
+    other = t(":-", t("r_action", 201, "nav", S, move("east")),
+              t(",", t("goal_x", S, "east"), t("wall", S, "no")))
+    cut = t(":-", t("r_action", 202, "nav", S, move("west")), t(",", "!", t("goal_x", S, "west")))
+    for clause in (partial, other, cut):
+        prolog.assertz(clause, module=toy.module)
+    for x in range(6):
+        for y in range(6):
+            for gx, gy in ((3, 3), (0, 5)):
+                s = grid(x, y, gx, gy)
+                naive = {}
+                for kind, goal in (("nav", t("r_action", Var("I"), "nav", s, A)),
+                                   ("navp", t("r_action", Var("I"), "navp", s, A, Var("_")))):
+                    rows = prolog.query_all(goal, module=toy.module)
+                    naive[kind] = {}
+                    for r in rows:
+                        naive[kind].setdefault(r["I"], set()).add(r["A"])
+                for kind in ("nav", "navp"):
+                    got = {i: set(v) for i, v in toy.applicable(kind, s).items()}
+                    assert got == naive[kind], (kind, s)
