@@ -47,6 +47,19 @@ def clone(
     wanted = set(kinds) if kinds is not None else None
     report = CloningReport()
     bar = Progress(total, "cloning", enabled=progress)
+    with domain.batch():
+        _clone_frames(domain, frames, wanted, report, bar)
+    bar.close()
+    return report
+
+
+def _clone_frames(
+    domain: Domain,
+    frames: Iterable[Frame],
+    wanted: set[str] | None,
+    report: CloningReport,
+    bar: Progress,
+) -> None:
     for frame in frames:
         report.frames += 1
         for kind, action in frame.actions.items():
@@ -58,5 +71,3 @@ def clone(
             counter[kind] = counter.get(kind, 0) + 1
             report.induced.setdefault(kind, 0)
         bar.update(1, induced=report.total())
-    bar.close()
-    return report

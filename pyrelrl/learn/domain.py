@@ -6,7 +6,8 @@ r-actions are asserted into that module and saved, clause by clause, to a consul
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -54,6 +55,8 @@ class LearnedFile:
     path: Path
     module: str
     entries: list[str] = field(default_factory=list)
+    _deferred: int = 0
+    _dirty: bool = False
 
     def header(self) -> str:
         m = self.module
@@ -69,7 +72,23 @@ class LearnedFile:
         self.save()
 
     def save(self) -> None:
+        if self._deferred:
+            self._dirty = True
+            return
         atomic_write_text(self.path, self.header() + "\n".join(self.entries))
+        self._dirty = False
+
+    @contextmanager
+    def batch(self) -> Iterator[None]:
+        """Write once at the end (also on error or Ctrl-C) instead of after every clause:
+        cloning thousands of frames would otherwise rewrite the file thousands of times."""
+        self._deferred += 1
+        try:
+            yield
+        finally:
+            self._deferred -= 1
+            if not self._deferred and self._dirty:
+                self.save()
 
 
 def _rel(name: str, *args: Any) -> Term:
@@ -197,6 +216,10 @@ class Domain:
                 text,
             )
         return Induced(rid, True, text)
+
+    def batch(self) -> Any:
+        """Context manager deferring writes of the learned file (see LearnedFile.batch)."""
+        return self.learned.batch() if self.learned is not None else nullcontext()
 
     def _clause_text(self, clause: Any) -> str:
         res = self.prolog.query_once(_rel("clause_text", self.module, clause, Var("T")))
