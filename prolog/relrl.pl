@@ -37,7 +37,8 @@ r-actions are clauses of the domain's dynamic, multifile predicates
   - r_action(Id, Kind, State1, Action, State2) with postconditions (Exhibits 1, 3).
 
 The *r-state* of a state is the sorted list of Name(Value) atoms, one per feature of the
-kind. Ids are unique within a domain across kinds.
+kind. Ids are unique within a kind: an r-action is known by its kind and id, and r-states of
+different kinds never coincide (their features differ).
 */
 
 :- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
@@ -302,7 +303,7 @@ induce_text(M, K, S, A, Result) :-
     ).
 
 new_clause(M, K, S, A, Id, Clause) :-
-    next_id(M, Id),
+    next_id(M, K, Id),
     rstate(M, K, S, RState),
     generalized(M, K, A, G),
     (   has_post_features(M, K)
@@ -351,8 +352,8 @@ list_conj([], true).
 list_conj([G], G) :- !.
 list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
-next_id(M, Id) :-
-    findall(I, r_action_head_id(M, _, I), Ids),
+next_id(M, K, Id) :-
+    findall(I, r_action_head_id(M, K, I), Ids),
     (   Ids == []
     ->  Id = 1
     ;   max_list(Ids, Max),
@@ -406,7 +407,7 @@ add_combo_action(M, K, Atoms, A, Acc0, Acc) :-
         A0 =@= A,
         (S0-Body0) =@= (S-Body)
     ->  Acc = Acc0
-    ;   next_id(M, Id),
+    ;   next_id(M, K, Id),
         Clause = (r_action(Id, K, S, A) :- Body),
         assertz(M:Clause),
         Acc = [Clause|Acc0]

@@ -87,7 +87,7 @@ def test_learned_file_is_consultable_in_a_fresh_engine(toy, tmp_path):
         check=True,
     )
     lines = out.stdout.split()
-    assert lines == ["[2-[move(east),move(south)]]", "[1-[move(east)]]"]
+    assert lines == ["[1-[move(east),move(south)]]", "[1-[move(east)]]"]  # ids per kind
 
 
 def test_all_r_actions_is_the_full_cross_product(toy):

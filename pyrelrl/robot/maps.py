@@ -29,12 +29,12 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.errors import ConfigError
+from pyrelrl.paths import domain_dir
 from pyrelrl.robot.geometry import clearance
 
 ROBOT_RADIUS = 0.25
 PLACES = ("in_room", "in_door", "in_corridor", "in_intersection")
 TASK_KINDS = ("navigate", "follow")
-MAPS_DIR = Path(__file__).resolve().parents[2] / "domains" / "robot" / "maps"
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,7 @@ class RobotMap:
 
 def map_path(name: str) -> Path:
     """Path of a shipped map (``map1``, ``map2``, ``map3``)."""
-    return MAPS_DIR / f"{name}.toml"
+    return domain_dir("robot") / "maps" / f"{name}.toml"
 
 
 def load_map(path_or_name: str | Path) -> RobotMap:
