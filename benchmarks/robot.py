@@ -25,6 +25,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from pyrelrl.fileio import atomic_write_text  # noqa: E402
 from pyrelrl.robot.maps import load_map  # noqa: E402
 from pyrelrl.robot.pipeline import load_policy, shipped_policy  # noqa: E402
 from pyrelrl.robot.places import default_classifier  # noqa: E402
@@ -112,7 +113,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         "note": "one process; decisions at 10 Hz, so steps/s / 10 = simulated s per wall s",
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
+    atomic_write_text(args.out, json.dumps(out, indent=1) + "\n")
     print(json.dumps(out, indent=1))
     return out
 

@@ -32,3 +32,13 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
 def atomic_write_text(path: str | Path, text: str) -> None:
     """Text (UTF-8) version of :func:`atomic_write_bytes`."""
     atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def atomic_savefig(fig: object, path: str | Path, **kwargs: object) -> None:
+    """Save a matplotlib figure atomically (rendered in memory, then written and renamed)."""
+    import io
+
+    buf = io.BytesIO()
+    fmt = Path(path).suffix.lstrip(".") or "png"
+    fig.savefig(buf, format=fmt, **kwargs)  # type: ignore[attr-defined]
+    atomic_write_bytes(path, buf.getvalue())

@@ -29,7 +29,7 @@ import numpy as np
 
 from pyrelrl.engine import get_prolog
 from pyrelrl.errors import ConfigError
-from pyrelrl.fileio import atomic_write_text
+from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.learn import (
     Domain,
     LWRDatabase,
@@ -528,7 +528,7 @@ def plot_paths(out: Path, all_paths: dict[tuple[str, str], dict[str, Any]]) -> l
         ax.set_title(f"{name} {kind}: expert, discrete and continuous policies")
         ax.legend(loc="upper right", fontsize=7)
         f = out / f"paths_{name}_{kind}.png"
-        fig.savefig(f, dpi=80, bbox_inches="tight")
+        atomic_savefig(fig, f, dpi=80, bbox_inches="tight")
         plt.close(fig)
         files.append(f)
     return files
