@@ -37,8 +37,9 @@ r-actions are clauses of the domain's dynamic, multifile predicates
   - r_action(Id, Kind, State1, Action, State2) with postconditions (Exhibits 1, 3).
 
 The *r-state* of a state is the sorted list of Name(Value) atoms, one per feature of the
-kind. Ids are unique within a kind: an r-action is known by its kind and id, and r-states of
-different kinds never coincide (their features differ).
+kind. Ids are unique within a kind: an r-action is known by its kind and id. Exported
+policies (q/3, best_r_action/2) are keyed by r-state, so kinds exported together must have
+different feature sets (pyrelrl's export checks this).
 */
 
 :- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
