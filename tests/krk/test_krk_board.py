@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import random
 
-from tests.krk import krk_naive
 import pytest
 
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Board, Move, Position, square_name, transform
+from tests.krk import krk_naive
 
 
 def sq(name: str) -> tuple[int, int]:

@@ -6,13 +6,13 @@ import csv
 import time
 from pathlib import Path
 
-from tests.krk import krk_naive
 import numpy as np
 import pytest
 
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Board, Position, transform
 from pyrelrl.krk.tablebase import Tablebase, cache_path
+from tests.krk import krk_naive
 
 # The UCI "Chess (King-Rook vs. King)" data set: black-to-move 8x8 positions up to symmetry,
 # by white moves to mate (index 0..16), then draws. 28,056 classes in all.

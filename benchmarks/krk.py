@@ -1,0 +1,191 @@
+"""KRK benchmark: relational (BC + Q seeding + Q(lambda)) against flat tabular Q-learning.
+
+Writes ``benchmarks/results/krk.json`` (learning curves, episodes to 90% mate rate, the
+transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.png``.
+
+    scripts/run python benchmarks/krk.py [--episodes 20000] [--flat-episodes 200000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pyrelrl.fileio import atomic_write_text
+from pyrelrl.krk.learning import (
+    FlatQ,
+    TrainConfig,
+    eval_positions,
+    evaluate,
+    train_krk,
+)
+from pyrelrl.krk.relational import KIND, position_term
+from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.learn import episode_seed
+
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def first_reaching(curve: list[dict[str, Any]], level: float) -> int | None:
+    """First episode count whose greedy mate rate is at least ``level``."""
+    for p in curve:
+        if p["mate_rate"] >= level:
+            return int(p["episode"])
+    return None
+
+
+def flat_curve(
+    tb: Tablebase, episodes: int, every: int, starts: list[Any], seed: int
+) -> tuple[list[dict[str, Any]], float]:
+    """Learning curve of flat Q-learning with the same rewards, evaluated like the policy."""
+    agent = FlatQ(tb, alpha=0.1, gamma=0.95, epsilon=0.1)
+    curve = [{"episode": 0, "mate_rate": agent.evaluate(starts, seed + 2)}]
+    t0 = time.perf_counter()
+    for ep in range(episodes):
+        agent.episode(None, episode_seed(seed, ep))
+        if (ep + 1) % every == 0:
+            curve.append({"episode": ep + 1, "mate_rate": agent.evaluate(starts, seed + 2)})
+            print(f"flat Q: episode {ep + 1}: {curve[-1]['mate_rate']:.3f}", flush=True)
+    return curve, time.perf_counter() - t0
+
+
+def bridge_cost(domain: Any, tb: Tablebase, k: int = 300) -> dict[str, float]:
+    """Microseconds per uncached r-state + applicable r-actions query (one per step)."""
+    rng = np.random.default_rng(5)
+    states = [position_term(tb.sample_won_white(rng), tb.n) for _ in range(k)]
+    domain.clear_cache()
+    t0 = time.perf_counter()
+    for s in states:
+        domain.rstate_and_actions(KIND, s)
+    fast = (time.perf_counter() - t0) / k * 1e6
+    t0 = time.perf_counter()
+    for s in states[:30]:
+        domain.generic_rstate_and_actions(s)
+    generic = (time.perf_counter() - t0) / 30 * 1e6
+    return {"fast_index_us_per_step": fast, "relrl_applicable_us_per_step": generic}
+
+
+def plot(
+    path: Path, rel: list[dict[str, Any]], flat: list[dict[str, Any]], trace_games: int
+) -> None:
+    """Learning curves: greedy mate rate against episodes (expert games count as episodes)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(
+        [trace_games + p["episode"] for p in rel],
+        [p["mate_rate"] for p in rel],
+        "o-",
+        label=f"relational: {trace_games} expert games + Q(lambda) episodes",
+    )
+    ax.plot(
+        [max(p["episode"], 1) for p in flat],
+        [p["mate_rate"] for p in flat],
+        "s-",
+        label="flat tabular Q-learning episodes",
+    )
+    ax.axhline(0.9, color="grey", ls="--", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlabel("episodes (8x8, optimal defence, 50-move limit)")
+    ax.set_ylabel("greedy mate rate (300 sampled won positions)")
+    ax.set_ylim(0, 1.02)
+    ax.legend(loc="center right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--episodes", type=int, default=3000)
+    ap.add_argument("--trace-games", type=int, default=2000)
+    ap.add_argument("--flat-episodes", type=int, default=200_000)
+    ap.add_argument("--eval-every", type=int, default=500)
+    ap.add_argument("--eval-positions", type=int, default=300)
+    ap.add_argument("--transfer-positions", type=int, default=500)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
+    ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
+    ap.add_argument("--plot-only", action="store_true", help="redraw the PNG from --out")
+    args = ap.parse_args()
+    if args.plot_only:
+        old = json.loads(args.out.read_text())
+        plot(
+            args.out.with_name("krk_curves.png"),
+            old["relational_curve"],
+            old["flat_curve"],
+            old["episodes_to_90"]["relational_trace_games"],
+        )
+        return
+
+    tb8 = Tablebase.load_or_build(8)
+    cfg = TrainConfig(
+        episodes=args.episodes,
+        seed=args.seed,
+        trace_games=args.trace_games,
+        eval_every=args.eval_every,
+        eval_positions=args.eval_positions,
+    )
+    domain, q, rep = train_krk(cfg, args.policy_dir, tb=tb8, log=print)
+    rel_curve = rep.curve
+    transfer = []
+    for n in range(5, 13):
+        tb = tb8 if n == 8 else Tablebase.load_or_build(n)
+        r = evaluate(domain, q, tb, positions=args.transfer_positions, seed=args.seed + 11)
+        transfer.append(r.to_json())
+        print(f"{n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}", flush=True)
+    cost = bridge_cost(domain, tb8)
+    starts = eval_positions(tb8, args.eval_positions, args.seed + 1)
+    flat, flat_s = flat_curve(
+        tb8, args.flat_episodes, max(args.flat_episodes // 10, 1), starts, args.seed
+    )
+    rel90 = first_reaching(rel_curve, 0.9)
+    flat90 = first_reaching(flat, 0.9)
+    result = {
+        "config": rep.config,
+        "clone": rep.clone,
+        "r_states_in_q": len(q.rstates()),
+        "train_seconds": rep.train_seconds,
+        "relational_curve": rel_curve,
+        "flat_curve": flat,
+        "flat_seconds": flat_s,
+        "episodes_to_90": {
+            # RL episodes after cloning and seeding; the expert games count as episodes too.
+            "relational_rl": rel90,
+            "relational_trace_games": args.trace_games,
+            "relational_total": None if rel90 is None else rel90 + args.trace_games,
+            "flat": flat90,
+            "flat_budget": args.flat_episodes,
+            # A lower bound when flat Q-learning never got there within its budget.
+            "factor": (
+                None
+                if rel90 is None
+                else (flat90 if flat90 is not None else args.flat_episodes)
+                / (rel90 + args.trace_games)
+            ),
+            "factor_is_lower_bound": flat90 is None,
+        },
+        "transfer": transfer,
+        "bridge": cost,
+        "targets": {
+            "mate_rate_8x8": 1.0,
+            "mean_moves_ratio": 1.3,
+            "transfer_min": 0.99,
+            "episodes_factor": 50,
+        },
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(args.out, json.dumps(result, indent=1))
+    plot(args.out.with_name("krk_curves.png"), rel_curve, flat, args.trace_games)
+    print(json.dumps(result["episodes_to_90"], indent=1))
+
+
+if __name__ == "__main__":
+    main()

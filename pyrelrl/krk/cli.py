@@ -1,0 +1,181 @@
+"""``pyrelrl krk ...``: tablebase, traces, train and eval sub-commands."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from pyrelrl.errors import InputError
+from pyrelrl.fileio import atomic_write_text
+from pyrelrl.paths import domain_dir
+
+
+def _size(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"board size must be an integer, got {text!r}") from None
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``krk`` command group to the top-level parser."""
+    krk = subparsers.add_parser("krk", help="king and rook against king")
+    sub = krk.add_subparsers(dest="krk_command", required=True, metavar="SUBCOMMAND")
+
+    p = sub.add_parser("tablebase", help="exact retrograde tablebase as CSV")
+    p.add_argument("--size", type=_size, default=8)
+    p.add_argument("--out", type=Path, help="CSV file: wk,wr,bk,stm,result,dtm")
+    p.add_argument("--summary", action="store_true", help="print counts per dtm")
+    p.set_defaults(func=cmd_tablebase)
+
+    p = sub.add_parser("traces", help="expert traces as JSONL")
+    p.add_argument("--size", type=_size, default=8)
+    p.add_argument(
+        "--expert", choices=["optimal", "noisy", "heuristic", "random"], default="optimal"
+    )
+    p.add_argument("--eps", type=float, default=0.3, help="noise of the noisy expert")
+    p.add_argument("--games", type=int, default=100)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--defence", choices=["optimal", "random"], default="optimal")
+    p.add_argument("--out", type=Path, required=True)
+    p.set_defaults(func=cmd_traces)
+
+    p = sub.add_parser("train", help="BC + Q seeding + Q(lambda); writes a policy folder")
+    p.add_argument("--size", type=_size, default=8)
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--episodes", type=int, default=3000)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--trace-games", type=int, default=2000)
+    p.add_argument(
+        "--traces",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="JSONL trace files (instead of generated expert games)",
+    )
+    p.add_argument("--algorithm", choices=["qlambda", "q"], default="qlambda")
+    p.add_argument("--eval-every", type=int, default=0)
+    p.add_argument("--resume", action="store_true")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_train)
+
+    p = sub.add_parser("eval", help="play a policy from won positions against optimal defence")
+    p.add_argument(
+        "--policy",
+        type=Path,
+        default=None,
+        help="policy folder (default: the shipped domains/krk/policies/default)",
+    )
+    p.add_argument("--size", type=_size, default=8)
+    p.add_argument("--positions", default="1000", help="'all' or a number K of sampled ones")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--defence", choices=["optimal", "random"], default="optimal")
+    p.add_argument("--json", type=Path, default=None)
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_eval)
+
+
+def cmd_tablebase(args: argparse.Namespace) -> int:
+    """Build (or load the cached) tablebase; write CSV and/or print the summary."""
+    from pyrelrl.krk.tablebase import Tablebase
+
+    if args.out is None and not args.summary:
+        raise InputError("give --out FILE.csv and/or --summary")
+    tb = Tablebase.load_or_build(args.size)
+    if args.out is not None:
+        tb.write_csv(args.out)
+        print(f"wrote {args.out}")
+    if args.summary:
+        for stm, s in tb.summary().items():
+            print(
+                f"{'white' if stm == 'w' else 'black'} to move: {s.legal} legal, "
+                f"{s.draws} draws, longest mate {s.max_dtm}"
+            )
+            for d, c in sorted(s.wins.items()):
+                print(f"  dtm {d:3d}: {c}")
+    return 0
+
+
+def cmd_traces(args: argparse.Namespace) -> int:
+    """Write expert games as JSONL traces."""
+    from pyrelrl.krk.experts import HeuristicExpert, NoisyExpert, OptimalExpert, RandomExpert
+    from pyrelrl.krk.tablebase import Tablebase
+    from pyrelrl.krk.traces import generate_traces, write_traces
+
+    if args.games < 1:
+        raise InputError(f"--games must be positive, got {args.games}")
+    tb = Tablebase.load_or_build(args.size)
+    expert = {
+        "optimal": lambda: OptimalExpert(tb),
+        "noisy": lambda: NoisyExpert(tb, eps=args.eps),
+        "heuristic": HeuristicExpert,
+        "random": RandomExpert,
+    }[args.expert]()
+    plies, outcomes = generate_traces(tb, expert, args.games, args.seed, defence=args.defence)
+    write_traces(args.out, plies)
+    mates = sum(o == "mate" for o in outcomes)
+    print(f"wrote {len(plies)} plies of {args.games} games to {args.out} ({mates} mates)")
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    """Train a policy and write learned.pl, policy.pl, qtable.json (and train.json)."""
+    from pyrelrl.krk.learning import TrainConfig, train_krk
+
+    cfg = TrainConfig(
+        size=args.size,
+        episodes=args.episodes,
+        seed=args.seed,
+        trace_games=args.trace_games,
+        algorithm=args.algorithm,
+        eval_every=args.eval_every,
+        trace_files=[str(p) for p in args.traces],
+    )
+    _, _, rep = train_krk(
+        cfg,
+        args.out,
+        resume=args.resume,
+        progress=not args.quiet,
+        log=None if args.quiet else lambda m: print(m, file=sys.stderr),
+    )
+    print(
+        f"trained {rep.episodes} episodes in {rep.train_seconds:.1f}s "
+        f"({rep.clone['induced']} r-actions from {rep.clone['frames']} expert moves); "
+        f"policy in {args.out}"
+    )
+    return 0
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    """Evaluate a policy folder on one board size and print/write the JSON."""
+    from pyrelrl.krk.learning import evaluate, load_policy
+    from pyrelrl.krk.tablebase import Tablebase
+
+    folder = args.policy or domain_dir("krk") / "policies" / "default"
+    positions: str | int = args.positions
+    if positions != "all":
+        try:
+            positions = int(positions)
+        except ValueError:
+            raise InputError(f"--positions must be 'all' or a number, got {positions!r}") from None
+    domain, q = load_policy(folder)
+    tb = Tablebase.load_or_build(args.size)
+    res = evaluate(
+        domain,
+        q,
+        tb,
+        positions=positions,
+        seed=args.seed,
+        defence=args.defence,
+        progress=not args.quiet,
+    )
+    data = res.to_json()
+    data["policy"] = str(folder)
+    text = json.dumps(data, indent=1)
+    if args.json is not None:
+        atomic_write_text(args.json, text + "\n")
+    print(text)
+    return 0

@@ -1,0 +1,155 @@
+"""KRK command line, a short end-to-end training, eval JSON and the plain swipl query."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyrelrl.errors import InputError, TraceError
+from pyrelrl.krk import cli
+from pyrelrl.krk.learning import FlatQ, TrainConfig, evaluate, read_trace_games, train_krk
+from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.paths import domain_dir, prolog_dir
+
+POLICY = domain_dir("krk") / "policies" / "default"
+
+
+def run(*argv: str) -> int:
+    parser = argparse.ArgumentParser()
+    sub = parser.add_subparsers(dest="command", required=True)
+    cli.register(sub)
+    args = parser.parse_args(list(argv))
+    return int(args.func(args) or 0)
+
+
+def test_tablebase_csv_format(tmp_path, capsys):
+    out = tmp_path / "tb4.csv"
+    assert run("krk", "tablebase", "--size", "4", "--out", str(out), "--summary") == 0
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["wk", "wr", "bk", "stm", "result", "dtm"]
+    tb = Tablebase.load_or_build(4)
+    summary = tb.summary()
+    assert len(rows) - 1 == summary["w"].legal + summary["b"].legal
+    for wk, wr, bk, stm, result, dtm in rows[1:200]:
+        assert stm in ("w", "b") and result in ("win", "draw")
+        assert (dtm == "") == (result == "draw") and all(len(s) == 2 for s in (wk, wr, bk))
+    assert "white to move" in capsys.readouterr().out
+
+
+def test_traces_command_and_bad_trace(tmp_path):
+    out = tmp_path / "t.jsonl"
+    assert run("krk", "traces", "--size", "5", "--games", "3", "--out", str(out)) == 0
+    assert len(read_trace_games([out])) == 3
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(out.read_text().splitlines()[0] + "\n{not json\n")
+    with pytest.raises(TraceError, match=r"bad\.jsonl:2"):
+        read_trace_games([bad])
+
+
+def test_short_training_beats_random_and_resumes(tmp_path):
+    tb = Tablebase.load_or_build(5)
+    cfg = TrainConfig(
+        size=5, episodes=300, trace_games=40, seed=1, eval_every=0, checkpoint_every=150
+    )
+    d, q, rep = train_krk(cfg, tmp_path / "p", progress=False, tb=tb)
+    for name in ("learned.pl", "policy.pl", "qtable.json", "train.json"):
+        assert (tmp_path / "p" / name).is_file()
+    ours = evaluate(d, q, tb, positions=60, seed=3)
+    # A uniformly random white player, same starts and defence.
+    flat = FlatQ(tb)
+    flat.epsilon = 1.0
+    rng = np.random.default_rng(0)
+    starts = [tb.sample_won_white(rng) for _ in range(60)]
+    random_mates = sum(flat.episode(p, i)["outcome"] == "mate" for i, p in enumerate(starts))
+    assert ours.mate_rate > random_mates / 60 + 0.2
+    # An interrupted run, resumed, ends exactly where the uninterrupted one does.
+    train_krk(cfg, tmp_path / "r", progress=False, tb=tb, stop_at=150)
+    _, q2, rep2 = train_krk(cfg, tmp_path / "r", progress=False, tb=tb, resume=True)
+    assert rep2.resumed_from == 150 and q2.values == q.values
+
+
+def test_eval_json_fields(tmp_path):
+    out = tmp_path / "e.json"
+    assert (
+        run(
+            "krk",
+            "eval",
+            "--policy",
+            str(POLICY),
+            "--size",
+            "5",
+            "--positions",
+            "20",
+            "--json",
+            str(out),
+            "--quiet",
+        )
+        == 0
+    )
+    data = json.loads(out.read_text())
+    for key in (
+        "size",
+        "positions",
+        "mate_rate",
+        "mean_moves_ratio",
+        "max_moves",
+        "draws",
+        "r_states",
+        "r_actions",
+    ):
+        assert key in data
+    assert data["size"] == 5 and data["positions"] == 20 and 0 <= data["mate_rate"] <= 1
+    with pytest.raises(InputError):
+        run("krk", "eval", "--policy", str(tmp_path), "--size", "5", "--quiet")
+    with pytest.raises(InputError):
+        run("krk", "eval", "--policy", str(POLICY), "--positions", "lots", "--quiet")
+
+
+def test_plain_swipl_query_on_rules_and_policy():
+    swipl = shutil.which("swipl")
+    if swipl is None:
+        pytest.skip("swipl not on PATH (run through scripts/run)")
+    goal = (
+        "S = krk(8, sq(4,5), sq(0,0), sq(4,7)), "
+        "relrl:best_action(krk, krk, S, Id, Moves), "
+        "format('~w ~q~n', [Id, Moves])"
+    )
+    files = [
+        prolog_dir() / "relrl.pl",
+        domain_dir("krk") / "rules.pl",
+        POLICY / "learned.pl",
+        POLICY / "policy.pl",
+        domain_dir("krk") / "fallback.pl",
+    ]
+    res = subprocess.run(
+        [swipl, "-g", goal, "-t", "halt", *map(str, files)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert res.returncode == 0, res.stderr
+    ident, moves = res.stdout.strip().split(" ", 1)
+    assert int(ident) >= 0
+    assert moves.startswith("[move(")
+
+
+def test_readme_documents_repl():
+    text = (Path(domain_dir("krk")) / "README.md").read_text()
+    assert "best_action" in text and "-g" in text
+
+
+@pytest.mark.slow
+def test_demo_runs_and_reports(tmp_path):
+    from pyrelrl.krk.demo import run_demo
+
+    res = run_demo(tmp_path, seed=0, progress=False)
+    assert [r["size"] for r in res["eval"]] == [8, 10]
+    assert res["eval"][0]["mate_rate"] > 0.8
+    assert (tmp_path / "demo.json").is_file() and (tmp_path / "policy.pl").is_file()

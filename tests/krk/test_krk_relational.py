@@ -1,0 +1,206 @@
+"""KRK relations in Prolog, move generation, the fast index, cloning and consistency."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyrelrl.engine import Term, Var, qualified, t
+from pyrelrl.errors import InputError
+from pyrelrl.krk.board import Board, Move, Position
+from pyrelrl.krk.learning import clone_games, fallback_path, read_trace_games
+from pyrelrl.krk.relational import (
+    KIND,
+    KRKDomain,
+    move_term,
+    position_term,
+    term_move,
+    term_position,
+)
+from pyrelrl.krk.tablebase import Tablebase
+
+
+@pytest.fixture
+def dom(prolog, tmp_path):
+    d = KRKDomain(prolog=prolog, learned=tmp_path / "learned.pl")
+    yield d
+    d.reset_learned()
+
+
+def P(wk: str, wr: str, bk: str, n: int = 8) -> Term:
+    b = Board.of(n)
+    return position_term(Position(b.parse(wk), b.parse(wr), b.parse(bk), "w"), n)
+
+
+def feats(d: KRKDomain, s: Term) -> dict[str, object]:
+    return {a.name: a.args[0] for a in d.rstate(KIND, s)}
+
+
+def test_relations_on_hand_made_positions(dom):
+    # Kings in opposition on the e-file, rook on the 7th rank dividing them: Figure 1's setup.
+    f = feats(dom, P("e6", "a7", "e8"))
+    assert f["opposition"] == "yes" and f["rook_divides"] == "yes"
+    assert f["bk_edge"] == "edge" and f["box"] == Term("box", 1, 5)
+    assert f["king_dist"] == "d2" and f["rook_threatened"] == "no"
+    f = feats(dom, P("c3", "b7", "a8"))
+    assert f["bk_edge"] == "corner" and f["rook_threatened"] == "yes"
+    assert f["rook_protected"] == "no" and f["opposition"] == "no"
+    f = feats(dom, P("c6", "b7", "a8"))
+    assert f["rook_threatened"] == "no" and f["rook_protected"] == "yes"
+    # Kings a knight's move apart with the rook between them: the L pattern.
+    f = feats(dom, P("d6", "h7", "e8"))
+    assert f["l_pattern"] == "yes" and f["opposition"] == "no"
+    # Black king on the rook's rank (white king blocks): not fenced in.
+    f = feats(dom, P("c4", "a4", "e4"))
+    assert f["box"] == "open" and f["wk_box"] == "line"
+    f = feats(dom, P("e4", "d5", "f6"))
+    assert f["box"] == Term("box", 3, 4) and f["wk_box"] == "outside"
+    assert f["bk_edge"] == "mid"
+    assert feats(dom, P("a1", "h2", "e5"))["bk_edge"] == "centre"
+
+
+def test_relations_are_board_size_independent(dom):
+    # The same local picture near a corner gives the same r-state on 6x6 and 12x12.
+    assert dom.rstate(KIND, P("c3", "b2", "a1", 6)) == dom.rstate(KIND, P("c3", "b2", "a1", 12))
+
+
+def test_postconditions_check_mate_stalemate(dom):
+    def sig(s, m):
+        res = dom.prolog.query_once(qualified("krk", t("move_signature", s, m, Var("P"))))
+        return {a.name: a.args[0] for a in res["P"]}
+
+    board = Board.of(8)
+    mv = lambda p, a, b: move_term(Move(p, board.parse(a), board.parse(b)))  # noqa: E731
+    assert sig(P("e6", "a1", "e8"), mv("rook", "a1", "a8"))["outcome"] == "mate"
+    assert sig(P("e6", "a7", "e8"), mv("rook", "a7", "a8"))["outcome"] == "mate"
+    assert sig(P("a6", "h1", "a8"), mv("rook", "h1", "b1"))["outcome"] == "stalemate"
+    assert sig(P("b6", "h2", "a8"), mv("rook", "h2", "h7"))["outcome"] == "quiet"
+    s = sig(P("e6", "a1", "e8"), mv("rook", "a1", "a7"))
+    assert s["box_change"] == "shrinks" and s["outcome"] == "quiet"
+    s = sig(P("c3", "b2", "a1"), mv("king", "c3", "d4"))
+    assert s["outcome"] == "hanging" and s["kings_change"] == "farther"
+
+
+@pytest.mark.parametrize("n", [5, 8, 12])
+def test_prolog_moves_equal_python_moves(dom, n):
+    tb_free = Board.of(n)
+    rng = np.random.default_rng(n)
+    checked = 0
+    while checked < 40:
+        sq = [tuple(int(v) for v in rng.integers(0, n, 2)) for _ in range(3)]
+        pos = Position(sq[0], sq[1], sq[2], "w")
+        if not tb_free.legal(pos):
+            continue
+        rows = dom.prolog.query_all(
+            t("transition", KIND, position_term(pos, n), Var("M"), Var("_")), module="krk"
+        )
+        assert sorted(term_move(r["M"]) for r in rows) == sorted(tb_free.white_moves(pos))
+        checked += 1
+
+
+def test_term_round_trip_and_bad_terms():
+    pos = Position((1, 2), (3, 4), (6, 7), "w")
+    assert term_position(position_term(pos, 8)) == (8, pos)
+    m = Move("rook", (3, 4), (3, 0))
+    assert term_move(move_term(m)) == m
+    with pytest.raises(InputError):
+        term_move(Term("move", "queen", Term("sq", 0, 0), Term("sq", 0, 1)))
+    with pytest.raises(InputError):
+        term_position(Term("krk", 8, Term("sq", 0, 0)))
+
+
+def _trace(tb: Tablebase, path: Path, games: int = 3) -> None:
+    from pyrelrl.krk.experts import OptimalExpert
+    from pyrelrl.krk.traces import generate_traces, write_traces
+
+    plies, _ = generate_traces(tb, OptimalExpert(tb), games, seed=3)
+    write_traces(path, plies)
+
+
+def test_induction_from_tiny_trace_and_fast_index(dom, tb5, tmp_path):
+    path = tmp_path / "tiny.jsonl"
+    _trace(tb5, path)
+    games = read_trace_games([path])
+    st = clone_games(dom, games, "tiny.jsonl")
+    white = sum(p.side == "w" for g in games for p in g)
+    assert st.frames == white and st.induced + st.covered == white and st.induced >= 1
+    text = (tmp_path / "learned.pl").read_text()
+    assert "from tiny.jsonl game 0 ply 0 (optimal)" in text
+    assert "transition(krk" in text and "box_change(" in text
+    # Every expert move is now an instance of an r-action, and a second pass adds nothing.
+    for g in games:
+        for p in g:
+            if p.side == "w":
+                _, app = dom.rstate_and_actions(KIND, position_term(p.position, 5))
+                assert any(move_term(p.move) in ms for ms in app.values())
+    assert clone_games(dom, games).induced == 0
+    # The signature index answers exactly what relrl's clause-by-clause applicable/4 does.
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        s = position_term(tb5.sample_won_white(rng), 5)
+        dom.clear_cache()
+        assert dom.rstate_and_actions(KIND, s) == dom.generic_rstate_and_actions(s)
+
+
+def test_fast_post_key_matches_post_features(dom, tb5):
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        s = position_term(tb5.sample_won_white(rng), 5)
+        rows = dom.prolog.query_all(
+            t(
+                ",",
+                t("transition", KIND, s, Var("M"), Var("S2")),
+                t(
+                    ",",
+                    t("post_key_fast", s, Var("S2"), Var("K")),
+                    t(
+                        "findall",
+                        Var("V"),
+                        t(
+                            ",",
+                            t("post_feature", KIND, Var("F")),
+                            t("post_val", s, Var("S2"), Var("F"), Var("V")),
+                        ),
+                        Var("K2"),
+                    ),
+                ),
+            ),
+            module="krk",
+        )
+        assert rows and all(r["K"] == r["K2"] for r in rows)
+
+
+def test_consistency_on_sampled_positions(dom, tb5, tmp_path):
+    path = tmp_path / "t.jsonl"
+    _trace(tb5, path, games=20)
+    clone_games(dom, read_trace_games([path]))
+    dom.consult_extra(fallback_path())
+    rng = np.random.default_rng(2)
+    states = [position_term(tb5.sample_won_white(rng), 5) for _ in range(150)]
+    violations = dom.consistency(KIND, states)
+    # Fallback r-actions have no preconditions, but a position without any safe king (or
+    # rook) move exists, so even they can be missing in a few instances.
+    fallback = [v for v in violations if v.id >= 900001]
+    assert sum(v.instances - v.applicable for v in fallback) <= 0.05 * len(states)
+    # Postconditions make some induced r-actions instance-dependent (the chapter's caveat);
+    # the checker names them, each with how often it applied.
+    assert all(0 < v.applicable < v.instances for v in violations)
+
+
+def test_shipped_policy_answers_best_action(prolog):
+    from pyrelrl.krk.learning import load_policy
+    from pyrelrl.paths import domain_dir
+
+    folder = domain_dir("krk") / "policies" / "default"
+    d, q = load_policy(folder)
+    assert len(q) > 100
+    meta = json.loads((folder / "README.json").read_text())
+    assert meta["size"] == 8
+    s = P("e6", "a1", "e8")
+    res = d.prolog.query_once(
+        t("best_action", "krk", KIND, s, Var("Id"), Var("Ms")), module="relrl"
+    )
+    assert res is not None and res["Ms"]
