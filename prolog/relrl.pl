@@ -88,35 +88,70 @@ applicable(M, K, S, Applicable) :-
     applicable_in(M, K, S, RS, Applicable).
 
 applicable_in(M, K, S, RS, Applicable) :-
-    findall(Id-A, solution(M, K, S, RS, Id, A), Pairs0),
+    compiled(M, K),
+    term_hash(RS, H),
+    move_table(M, K, S, RS, H, Moves),
+    findall(Id-A, solution(M, K, S, RS, H, Moves, Id, A), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Applicable).
 
-%   solution(+M, +K, +S, +RS, -Id, ?A) is nondet.
+%   solution(+M, +K, +S, +RS, +Hash, +Moves, -Id, ?A) is nondet.
 %
-%   The r-actions of Kind whose clause bodies start with feature goals on the state are kept
-%   in an index (see compile_kind/3): their preconditions are checked against the r-state,
-%   which is computed once, and only the rest of the body (the generalized action and any
-%   postconditions) is called. Everything else calls the clause as it stands. The answers
-%   are the same as calling every r_action clause; only fewer feature goals run.
+%   r-actions whose clause bodies start with feature goals on the state are kept in an index
+%   (see compile_kind/3): their preconditions are checked against the r-state, computed once.
+%   Those in the induced postcondition form (preconditions, transition/4, post features) are
+%   matched against a table of every possible move with its postcondition values, computed
+%   once per state instead of once per r-action. Of the others only the rest of the body
+%   runs; clauses of any other shape are called as they stand. The answers are the same as
+%   calling every r_action clause; only fewer goals run.
 
-solution(M, K, S, RS, Id, A) :-
-    compiled(M, K),
-    (   term_hash(RS, H),
-        exact_(H, M, K, RS, Id, Rest)
+solution(M, K, S, RS, H, Moves, Id, A) :-
+    (   exact_(H, M, K, RS, Id, Rest),
+        run_rest(Rest, M, S, A)
     ;   subset_(M, K, Pre, Id, Rest),
-        ord_subset(Pre, RS)
-    ;   general_(M, K, Id, Rest)
+        ord_subset(Pre, RS),
+        run_rest(Rest, M, S, A)
+    ;   general_(M, K, Id, Rest),
+        run_rest(Rest, M, S, A)
+    ;   Moves \== [],
+        (   post_exact_(H, M, K, RS, Id, G, Post)
+        ;   post_subset_(M, K, Pre, Id, G, Post),
+            ord_subset(Pre, RS)
+        ),
+        member(A-Sig, Moves),
+        A = G,
+        ord_subset(Post, Sig)
     ),
-    run_rest(Rest, M, S, A),
     ground(A).
+
+% The moves of State with their postcondition values, when an indexed r-action needs them.
+move_table(M, K, S, RS, H, Moves) :-
+    (   (   post_exact_(H, M, K, RS, _, _, _)
+        ;   post_subset_(M, K, Pre, _, _, _),
+            ord_subset(Pre, RS)
+        )
+    ->  findall(PF, M:post_feature(K, PF), PFs),
+        findall(A-Sig, ( M:transition(K, S, A, S2),
+                         post_signature(PFs, M, S, S2, Sig) ),
+                Moves0),
+        sort(Moves0, Moves)
+    ;   Moves = []
+    ).
+
+% Every value of every post feature (a failing one contributes none), as a sorted set.
+post_signature(PFs, M, S1, S2, Sig) :-
+    findall(Atom, ( member(F, PFs),
+                    call(M:F, S1, S2, V),
+                    Atom =.. [F, V] ),
+            Atoms),
+    sort(Atoms, Sig).
 
 run_rest(rest4(S, A, Goal), M, S, A) :-
     call(M:Goal).
 run_rest(rest5(S, A, _, Goal), M, S, A) :-
     call(M:Goal).
 
-:- dynamic exact_/6, subset_/5, general_/4, compiled_gen_/3.
+:- dynamic exact_/6, subset_/5, general_/4, post_exact_/7, post_subset_/6, compiled_gen_/3.
 
 compiled(M, K) :-
     generation(M, Gen),
@@ -145,6 +180,8 @@ compile_kind(M, K, Gen) :-
     retractall(exact_(_, M, K, _, _, _)),
     retractall(subset_(M, K, _, _, _)),
     retractall(general_(M, K, _, _)),
+    retractall(post_exact_(_, M, K, _, _, _, _)),
+    retractall(post_subset_(M, K, _, _, _, _)),
     retractall(compiled_gen_(M, K, _)),
     findall(F, M:feature(K, F), Fs0),
     sort(Fs0, Fs),
@@ -166,12 +203,20 @@ compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body) :-
         var(S),
         \+ memberchk(!, Goals),
         pre_goals(Goals, M, S, Fs, Pre0, RestGoals)
-    ->  list_conj(RestGoals, Rest),
-        sort(Pre0, Pre),
-        (   exact_pre(Pre, Fs)
-        ->  term_hash(Pre, H),
-            assertz(exact_(H, M, K, Pre, Id, RestTerm))
-        ;   assertz(subset_(M, K, Pre, Id, RestTerm))
+    ->  sort(Pre0, Pre),
+        (   RestTerm = rest5(S, A, S2, _),
+            post_shape(RestGoals, M, K, S, A, S2, Post)
+        ->  (   exact_pre(Pre, Fs)
+            ->  term_hash(Pre, H),
+                assertz(post_exact_(H, M, K, Pre, Id, A, Post))
+            ;   assertz(post_subset_(M, K, Pre, Id, A, Post))
+            )
+        ;   list_conj(RestGoals, Rest),
+            (   exact_pre(Pre, Fs)
+            ->  term_hash(Pre, H),
+                assertz(exact_(H, M, K, Pre, Id, RestTerm))
+            ;   assertz(subset_(M, K, Pre, Id, RestTerm))
+            )
         )
     ;   (   RestTerm = rest4(S, A, _)
         ->  General = rest4(S, A, r_action(Id, K, S, A))
@@ -180,6 +225,28 @@ compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body) :-
         ),
         assertz(general_(M, K, Id, General))
     ).
+
+% transition(K, S, A, S2) followed only by post features F(S, S2, Value), Value ground.
+post_shape([T0|Goals], M, K, S, A, S2, Post) :-
+    strip_module_of(T0, M, T),
+    nonvar(T),
+    T = transition(K0, S0, A0, S20),
+    K0 == K, S0 == S, A0 == A, S20 == S2,
+    current_predicate(M:post_feature/2),
+    findall(F, M:post_feature(K, F), PFs),
+    post_atoms(Goals, M, S, S2, PFs, Post0),
+    sort(Post0, Post).
+
+post_atoms([], _, _, _, _, []).
+post_atoms([G0|Gs], M, S, S2, PFs, [Atom|Atoms]) :-
+    strip_module_of(G0, M, G),
+    compound(G),
+    compound_name_arguments(G, F, [S0, S20, V]),
+    S0 == S, S20 == S2,
+    ground(V),
+    memberchk(F, PFs),
+    Atom =.. [F, V],
+    post_atoms(Gs, M, S, S2, PFs, Atoms).
 
 conj_list(Body, Goals) :-
     (   nonvar(Body), Body = (A, B)
@@ -264,13 +331,16 @@ interned(N, T) :-
 
 covering_r_action(M, K, S, A, Id) :-
     rstate(M, K, S, RS),
-    aggregate_all(min(I), solution_for(M, K, S, RS, A, I), Id),
+    compiled(M, K),
+    term_hash(RS, H),
+    move_table(M, K, S, RS, H, Moves),
+    aggregate_all(min(I), solution_for(M, K, S, RS, H, Moves, A, I), Id),
     integer(Id).
 
-solution_for(M, K, S, RS, A, Id) :-
+solution_for(M, K, S, RS, H, Moves, A, Id) :-
     (   ground(A)
-    ->  solution(M, K, S, RS, Id, A)
-    ;   solution(M, K, S, RS, Id, A1),
+    ->  solution(M, K, S, RS, H, Moves, Id, A)
+    ;   solution(M, K, S, RS, H, Moves, Id, A1),
         A1 =@= A
     ).
 
