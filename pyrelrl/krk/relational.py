@@ -245,3 +245,12 @@ class KRKEnv:
         reward = r.step + (r.mate if outcome == MATE else r.fail)
         state = position_term(self.game.position, self.n) if self.game.position else None
         return state, reward, True, False, info
+
+
+def sample_states(kind: str, n: int, seed: int, size: int = 8) -> list[Term]:
+    """``n`` won white-to-move 8x8 positions as state terms (for ``pyrelrl check``)."""
+    if kind != KIND:
+        return []
+    tb = Tablebase.load_or_build(size)
+    rng = np.random.default_rng(seed)
+    return [position_term(tb.sample_won_white(rng), size) for _ in range(n)]
