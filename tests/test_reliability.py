@@ -136,3 +136,16 @@ def test_short_soak_has_no_crash_or_leak(tmp_path):
         assert row["errors"] == 0
         assert row["rss_growth_mb"] < 50
         assert row["calls"] >= 50_000
+
+
+def test_atomic_writes_replace_whole_files_with_ordinary_permissions(tmp_path):
+    from pyrelrl.fileio import atomic_write_text
+
+    target = tmp_path / "out.txt"
+    atomic_write_text(target, "first")
+    atomic_write_text(target, "second")
+    assert target.read_text() == "second"
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~mask
+    assert [p.name for p in tmp_path.iterdir()] == ["out.txt"]  # no temporary file left

@@ -27,8 +27,10 @@ from pathlib import Path
 from typing import Any
 
 from pyrelrl.errors import ConfigError
+from pyrelrl.paths import domain_dir
 
-MISSIONS_DIR = Path(__file__).resolve().parents[2] / "domains" / "flight" / "missions"
+# Through pyrelrl.paths, so that it works in a checkout and from an installed wheel.
+MISSIONS_DIR = domain_dir("flight") / "missions"
 
 
 @dataclass(frozen=True)

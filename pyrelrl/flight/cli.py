@@ -1,0 +1,243 @@
+"""``pyrelrl flight ...``: record traces, train experiments, evaluate, Tables 1-2, plots, teach.
+
+Also runnable on its own: ``python -m pyrelrl.flight.cli eval ...``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from pyrelrl.errors import ConfigError, PyrelrlError
+from pyrelrl.fileio import atomic_write_text
+from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
+from pyrelrl.flight.pilots import PILOT_NAMES
+
+
+def _mission(ref: str | None, default: str) -> Mission:
+    if ref is None:
+        return builtin_mission(default)
+    if ref.endswith(".toml") or Path(ref).exists():
+        return load_mission(ref)
+    return builtin_mission(ref)
+
+
+def _turbulence(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        msg = f"turbulence must be an integer 0..10, not {text!r}"
+        raise argparse.ArgumentTypeError(msg) from None
+    if not 0 <= v <= 10:
+        raise argparse.ArgumentTypeError(f"turbulence must be in 0..10, not {v}")
+    return v
+
+
+def _positive(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, not {text!r}") from None
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, not {v}")
+    return v
+
+
+def _write_json(path: str | None, data: Any) -> None:
+    text = json.dumps(data, indent=1)
+    if path:
+        atomic_write_text(path, text + "\n")
+    else:
+        print(text)
+
+
+def cmd_record(args: argparse.Namespace) -> int:
+    from pyrelrl.flight.traces import record_flight, write_trace
+
+    mission = _mission(args.mission, "eight_goals")
+    if args.pilot in ("keyboard", "joystick"):
+        from pyrelrl.flight.recorder import record_by_hand
+
+        trace = record_by_hand(mission, turbulence=args.turbulence, seed=args.seed,
+                               joystick=args.pilot == "joystick", max_steps=args.max_steps)
+    else:
+        trace = record_flight(mission, args.pilot, args.turbulence, args.seed,
+                              max_steps=args.max_steps)
+    write_trace(args.out, trace)
+    n = len(mission.waypoints)
+    w100 = sum(g.within_100 for g in trace.goals)
+    print(f"wrote {args.out}: {len(trace.frames)} frames, {w100}/{n} goals within 100 ft"
+          + (f", crashed ({trace.crash_reason})" if trace.crashed else ""))
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from pyrelrl.flight.experiment import load_experiment, run_experiment
+
+    exp = load_experiment(args.config)
+    if args.mission:
+        exp = _with_mission(exp, args.mission)
+    meta = run_experiment(exp, args.out, episodes=args.episodes, resume=args.resume,
+                          progress=not args.quiet)
+    s = meta["setup"]
+    print(f"{exp.name}: r-actions {meta['r_actions_final']} (BC {s.get('bc', '-')}, "
+          f"exploration {s.get('exploration', {}).get('induced', '-')}); "
+          f"{meta['flights']} flights; {meta['training']['steps_per_second']} steps/s; "
+          f"policy in {args.out}")
+    return 0
+
+
+def _with_mission(exp: Any, ref: str) -> Any:
+    from dataclasses import replace
+
+    path = Path(ref).resolve()
+    if not path.is_file():
+        raise ConfigError("mission file not found", path)
+    return replace(exp, mission=str(path))
+
+
+def _policy(ref: str | None) -> Any:
+    from pyrelrl.flight.evaluate import load_policy, shipped_policy_dir
+
+    return load_policy(ref if ref else shipped_policy_dir())
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from pyrelrl.flight.evaluate import evaluate
+
+    policy = _policy(args.policy)
+    mission = _mission(args.mission, "eight_goals")
+    result = evaluate(policy, mission, turbulence=args.turbulence, trials=args.trials,
+                      seed=args.seed, progress=not args.quiet)
+    _write_json(args.json, result)
+    print(f"{mission.name} turbulence {args.turbulence}: {result['pct_within_100ft']}% within "
+          f"100 ft, {result['pct_within_200ft']}% within 200 ft, {result['crashes']} crashes "
+          f"in {args.trials} trials", file=sys.stderr)
+    return 0
+
+
+def cmd_tables(args: argparse.Namespace) -> int:
+    from pyrelrl.flight.evaluate import format_tables, tables
+
+    policy = _policy(args.policy)
+    missions = (_mission(args.mission, "eight_goals"), _mission(args.new_mission, "four_goals"))
+    result = tables(policy, missions, trials=args.trials, seed=args.seed,
+                    progress=not args.quiet)
+    text = format_tables(result)
+    print(text)
+    if args.json:
+        atomic_write_text(args.json, json.dumps(result, indent=1) + "\n")
+    if args.text:
+        atomic_write_text(args.text, text + "\n")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from pyrelrl.flight.evaluate import plot_flights
+
+    policy = _policy(args.policy)
+    mission = _mission(args.mission, "eight_goals")
+    info = plot_flights(policy, mission, args.out, turbulence=args.turbulence, seed=args.seed,
+                        pilot=args.pilot)
+    print(f"wrote {info['png']}")
+    return 0
+
+
+def cmd_teach(args: argparse.Namespace) -> int:
+    """Exploration mode with a person at the terminal as the teacher."""
+    from pyrelrl.flight.relational import FlightEnv, InteractiveTeacher, rule_set, rules_path
+    from pyrelrl.learn import Domain, explore
+
+    mission = _mission(args.mission, "eight_goals")
+    kinds = rule_set(args.rules)
+    domain = Domain(rules_path(), learned=args.learned)
+    env = FlightEnv(mission, kinds, turbulence=args.turbulence)
+    teacher = InteractiveTeacher(env, always=args.always)
+    report = explore(env, domain, teacher, seed=args.seed, patience=args.patience,
+                     max_episodes=args.flights)
+    print(f"induced {report.induced} in {report.episodes} flights; clauses in {args.learned}")
+    return 0
+
+
+def register(subparsers: Any) -> None:
+    """Add ``flight`` and its sub-commands to the ``pyrelrl`` command."""
+    p = subparsers.add_parser("flight", help="learning to fly a JSBSim aircraft (chapter 1-5)")
+    sub = p.add_subparsers(dest="flight_command", required=True, metavar="COMMAND")
+
+    def flying(sp: argparse.ArgumentParser, default: str = "eight_goals") -> None:
+        sp.add_argument("--mission", metavar="FILE",
+                        help=f"mission TOML (default: the shipped {default})")
+        sp.add_argument("--seed", type=int, default=0)
+        sp.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    r = sub.add_parser("record", help="record a trace with a scripted pilot or by hand")
+    flying(r)
+    r.add_argument("--pilot", default="pid", choices=[*PILOT_NAMES, "keyboard", "joystick"])
+    r.add_argument("--turbulence", type=_turbulence, default=0)
+    r.add_argument("--max-steps", type=_positive, default=None)
+    r.add_argument("--out", required=True, metavar="FILE.jsonl")
+    r.set_defaults(func=cmd_record)
+
+    t = sub.add_parser("train", help="run an experiment config (BC, exploration, rQ-learning)")
+    flying(t)
+    t.add_argument("--config", required=True, metavar="FILE")
+    t.add_argument("--out", required=True, metavar="DIR")
+    t.add_argument("--episodes", type=int, default=None, help="override the config's episodes")
+    t.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
+    t.set_defaults(func=cmd_train)
+
+    e = sub.add_parser("eval", help="fly a policy N times and write JSON")
+    flying(e)
+    e.add_argument("--policy", metavar="DIR", help="policy folder (default: shipped exp1)")
+    e.add_argument("--turbulence", type=_turbulence, default=10)
+    e.add_argument("--trials", type=_positive, default=100)
+    e.add_argument("--json", metavar="OUT", help="write the JSON here (default: stdout)")
+    e.set_defaults(func=cmd_eval)
+
+    tb = sub.add_parser("tables", help="the chapter's Tables 1 and 2 beside ours")
+    flying(tb)
+    tb.add_argument("--new-mission", metavar="FILE", help="Table 2 mission (default four_goals)")
+    tb.add_argument("--policy", metavar="DIR")
+    tb.add_argument("--trials", type=_positive, default=100)
+    tb.add_argument("--json", metavar="OUT")
+    tb.add_argument("--text", metavar="OUT")
+    tb.set_defaults(func=cmd_tables)
+
+    pl = sub.add_parser("plot", help="expert trace vs learned policy (Figures 3 and 6)")
+    flying(pl)
+    pl.add_argument("--policy", metavar="DIR")
+    pl.add_argument("--turbulence", type=_turbulence, default=10)
+    pl.add_argument("--pilot", default="pid", choices=PILOT_NAMES)
+    pl.add_argument("--out", required=True, metavar="PNG")
+    pl.set_defaults(func=cmd_plot)
+
+    te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
+    flying(te)
+    te.add_argument("--rules", default="chapter", choices=["chapter", "extended"])
+    te.add_argument("--learned", required=True, metavar="FILE.pl",
+                    help="learned r-actions (read if present, extended)")
+    te.add_argument("--turbulence", type=_turbulence, default=10)
+    te.add_argument("--flights", type=_positive, default=5)
+    te.add_argument("--patience", type=_positive, default=20)
+    te.add_argument("--always", action="store_true", help="ask on every step")
+    te.set_defaults(func=cmd_teach)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Stand-alone entry point (``python -m pyrelrl.flight.cli``)."""
+    parser = argparse.ArgumentParser(prog="pyrelrl")
+    register(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(["flight", *(argv if argv is not None else sys.argv[1:])])
+    try:
+        return int(args.func(args) or 0)
+    except PyrelrlError as exc:
+        print(f"pyrelrl: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

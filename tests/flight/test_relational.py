@@ -1,0 +1,127 @@
+"""The flight environment, rewards, trace conversion and the teachers."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+from pyrelrl.engine import Term, t
+from pyrelrl.errors import ConfigError
+from pyrelrl.flight import relational as rel
+from pyrelrl.flight.mission import parse_mission
+from pyrelrl.flight.navigation import GoalResult
+from pyrelrl.flight.traces import record_flight
+from pyrelrl.learn import Domain, QTable, clone, make_agent, run_episode
+
+SHORT = {"name": "short", "window_ft": 100,
+         "start": {"altitude_ft": 5000, "speed_kt": 180, "heading_deg": 0},
+         "waypoint": [{"north_ft": 4000, "east_ft": 300, "altitude_ft": 5050}]}
+
+
+@pytest.fixture(scope="module")
+def short():
+    return parse_mission(SHORT, "short.toml")
+
+
+def goal(lat: float, vert: float, crossed: bool = True) -> GoalResult:
+    return GoalResult(0, 10, crossed, lat, vert, False, abs(lat) <= 100 and abs(vert) <= 100,
+                      abs(lat) <= 200 and abs(vert) <= 200)
+
+
+def test_rewards_per_axis_and_joint() -> None:
+    r = rel.Rewards()
+    assert r.for_goal("al", None) == -1.0
+    assert r.for_goal("al", goal(50, 300)) == 20.0
+    assert r.for_goal("el", goal(50, 300)) == -1.0
+    assert r.for_goal("el", goal(150, 30)) == 20.0
+    assert r.for_goal("al", goal(10, 10, crossed=False)) == -1.0
+    joint = rel.Rewards(per_axis=False)
+    assert joint.for_goal("al", goal(50, 300)) == -1.0
+    assert joint.for_goal("el_x", goal(50, 90)) == 20.0
+    assert rel.Rewards(shaping=0.5).shaped("al", {"orientation_deg": 60.0,
+                                                  "elevation_deg": 0.0}) == -0.5
+
+
+def test_env_flies_and_reports(short) -> None:
+    env = rel.FlightEnv(short, ("al", "el"), turbulence=5)
+    s, _ = env.reset(seed=3)
+    assert s.name == "flight" and len(s.args) == 7
+    total = 0.0
+    done = trunc = False
+    info: dict = {}
+    while not (done or trunc):
+        s, reward, done, trunc, info = env.step({"al": t("move_stick", "nil"),
+                                                 "el": t("move_stick", "nil")})
+        total += reward["al"]
+    assert env.steps > 100 and done
+    assert info["goals_passed"] == 1 and not info["crashed"]
+    with pytest.raises(ConfigError):
+        rel.FlightEnv(short, ("el", "al"))
+
+
+def test_trace_frames_and_transitions(short) -> None:
+    trace = record_flight(short, "pid", 0, 0)
+    frames = rel.trace_frames(trace, ("al", "el"), "x.jsonl")
+    assert len(frames) == len(trace.frames)
+    f0 = trace.frames[0]
+    assert frames[0].actions["al"] == t("move_stick", rel.stick_x_label(f0.stick_x))
+    assert frames[0].actions["el"] == t("move_stick", rel.stick_y_label(f0.stick_y))
+    trs = rel.trace_transitions(trace, ("al", "el"))
+    rewards = [tr.reward["al"] for tr in trs]
+    g = trace.goals[0]
+    assert rewards[g.step - 1] == (20.0 if abs(g.lateral_ft) <= 100 else -1.0)
+    assert rewards.count(-1.0) >= len(rewards) - 1
+    assert trs[-1].done and not any(tr.done for tr in trs[:-1])
+
+
+def test_scripted_teacher_only_where_nothing_applies(short, prolog) -> None:
+    d = Domain(rel.rules_path(), prolog=prolog)
+    env = rel.FlightEnv(short, ("al", "el"))
+    teacher = rel.ScriptedTeacher(env, "pid")
+    s, _ = env.reset(seed=0)
+    assert teacher.advise("al", s, (), {1: [t("move_stick", "nil")]}) is None
+    advice = teacher.advise("el", s, (), {})
+    assert isinstance(advice, Term) and advice.args[0] in rel.Y_LABELS
+    agents = {k: make_agent("q", QTable(-1.0)) for k in env.kinds}
+    res = run_episode(env, d, agents, np.random.default_rng(0), seed=0, teacher=teacher)
+    assert res.induced["al"] >= 1 and res.induced["el"] >= 1
+
+
+def test_interactive_teacher_with_scripted_stdin(short) -> None:
+    env = rel.FlightEnv(short, ("al", "el"))
+    env.reset(seed=0)
+    answers = iter(["7", "sideways", "(foo) :- halt.", "4"])
+    out = io.StringIO()
+    teacher = rel.InteractiveTeacher(env, input_fn=lambda _p: next(answers), out=out)
+    rstate = (t("distance_goal", "far"),)
+    assert teacher.advise("al", None, rstate, {}) == t("move_stick", "right")
+    text = out.getvalue()
+    assert "choices: 1=farleft" in text and "distance" in text
+    assert text.count("invalid choice") == 3
+    # Applicable r-actions: not asked unless `always`.
+    assert teacher.advise("al", None, rstate, {3: [t("move_stick", "nil")]}) is None
+    answers2 = iter(["up", ""])
+    t2 = rel.InteractiveTeacher(env, input_fn=lambda _p: next(answers2), out=io.StringIO(),
+                                always=True)
+    assert t2.advise("el", None, rstate, {3: [t("move_stick", "nil")]}) == t("move_stick", "up")
+    assert t2.advise("el", None, rstate, {}) is None          # empty answer: no advice
+
+    def eof(_p: str) -> str:
+        raise EOFError
+
+    assert rel.InteractiveTeacher(env, input_fn=eof, out=io.StringIO()).advise(
+        "al", None, rstate, {}) is None
+
+
+def test_bc_then_policy_pilot_flies(short, prolog) -> None:
+    d = Domain(rel.rules_path(), prolog=prolog)
+    trace = record_flight(short, "pid", 0, 0)
+    clone(d, rel.trace_frames(trace, ("al_x", "el_x")))
+    pilot = rel.PolicyPilot(d, {"al_x": QTable(), "el_x": QTable()}, ("al_x", "el_x"), 1)
+    from pyrelrl.flight.fly import fly_mission
+    from pyrelrl.flight.sim import FlightSim
+
+    res = fly_mission(FlightSim(), short, pilot, 0, 1)
+    assert len(res.goals) == 1 and not res.crashed
