@@ -13,11 +13,21 @@ from pyrelrl.learn import Domain
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    demo = sub.add_parser("demo", help="short end-to-end training and evaluation (KRK)")
+    demo = sub.add_parser(
+        "demo",
+        help="short KRK training + evaluation, then the shipped "
+        "flight policy beside the chapter's Tables 1 and 2",
+    )
     demo.add_argument(
         "--out", type=Path, default=Path("runs/demo"), help="output folder (default: runs/demo)"
     )
     demo.add_argument("--seed", type=int, default=0)
+    demo.add_argument(
+        "--flight-trials",
+        type=int,
+        default=3,
+        help="flights per turbulence level and mission (default 3)",
+    )
     demo.set_defaults(func=cmd_demo)
 
     check = sub.add_parser(
@@ -48,9 +58,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from pyrelrl.krk.demo import run_demo
+    from pyrelrl.demo import run_demo
 
-    run_demo(args.out, seed=args.seed)
+    run_demo(args.out, seed=args.seed, flight_trials=args.flight_trials)
     return 0
 
 

@@ -28,16 +28,25 @@ class Progress:
         self._t0 = time.monotonic()
         self._last = 0.0
         self._fields: dict[str, Any] = {}
+        # In a log file (not a terminal) a line every 10% instead of a redrawn bar.
+        self._tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self._next_log = 0.0
 
     def update(self, n: int = 1, **fields: Any) -> None:
         self.count += n
         self._fields.update(fields)
         now = time.monotonic()
-        if self.enabled and (now - self._last > 0.1 or self.count == self.total):
-            self._last = now
-            self._draw(now)
+        if not self.enabled:
+            return
+        if self._tty:
+            if now - self._last > 0.1 or self.count == self.total:
+                self._last = now
+                self._draw(now)
+        elif self.total and self.count / self.total >= self._next_log:
+            self._next_log = self.count / self.total + 0.1
+            self._draw(now, end="\n")
 
-    def _draw(self, now: float) -> None:
+    def _draw(self, now: float, end: str = "") -> None:
         elapsed = now - self._t0
         done = self.count - self._start_count
         rate = done / elapsed if elapsed > 0 else 0.0
@@ -52,14 +61,14 @@ class Progress:
             )
         else:
             line = f"{self.label} {self.count} {rate:.1f}/s {extra}"
-        self.stream.write("\r" + line[:160].ljust(80))
+        self.stream.write(
+            ("\r" if self._tty else "") + line[:160].ljust(80 if self._tty else 0) + end
+        )
         self.stream.flush()
 
     def close(self) -> None:
         if self.enabled:
-            self._draw(time.monotonic())
-            self.stream.write("\n")
-            self.stream.flush()
+            self._draw(time.monotonic(), end="\n")
 
 
 def _fmt(v: Any) -> str:
