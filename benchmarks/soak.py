@@ -53,12 +53,12 @@ def workloads(prolog) -> list[tuple[str, Domain, str, list[Any]]]:
 def soak(backend: str, calls: int) -> dict[str, Any]:
     prolog = get_prolog(backend)
     loads = workloads(prolog)
-    per = max(1, calls // len(loads))
     errors = 0
     timings: list[float] = []
     rss_start = None
-    chunk = max(1, per // 20)
-    for i in range(per * len(loads)):
+    # whole rounds over the workloads, so that every timing chunk mixes them alike
+    chunk = max(1, calls // 20 // len(loads)) * len(loads)
+    for i in range(calls):
         name, d, kind, states = loads[i % len(loads)]
         if i == min(5000, calls // 10):
             rss_start = rss_mb()
@@ -75,7 +75,7 @@ def soak(backend: str, calls: int) -> dict[str, Any]:
     last = sum(timings[-tenth:]) / tenth
     return {
         "backend": backend,
-        "calls": per * len(loads),
+        "calls": calls,
         "workloads": sorted({f"{n}-{k}" for n, _, k, _ in loads}),
         "errors": errors,
         "rss_start_mb": rss_start,

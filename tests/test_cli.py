@@ -27,7 +27,8 @@ def test_check_reports_kinds_features_and_r_states(capsys):
 
 def test_check_names_file_and_line_of_a_broken_rules_file(tmp_path: Path, capsys):
     bad = tmp_path / "rules.pl"
-    bad.write_text(TOY_RULES.read_text().replace("direction(east).", "direction(east"))
+    text = TOY_RULES.read_text().replace(":- module(grid,", ":- module(grid_broken_copy,")
+    bad.write_text(text.replace("direction(east).", "direction(east"))
     assert main(["check", str(bad)]) == 2
     err = capsys.readouterr().err
     assert f"{bad}:" in err and "Syntax error" in err
