@@ -153,7 +153,8 @@ load_checked(File, Result) :-
     retractall(collected(_, _, _)),
     setup_call_cleanup(
         assertz(collecting),
-        catch(load_files(user:File, [if(true), imports([])]), E, record_exception(E)),
+        catch(load_files(user:File, [if(true), imports([]), redefine_module(true)]),
+              E, record_exception(E)),
         retractall(collecting)),
     findall(error(M, T, L), retract(collected(M, T, L)), Errors),
     (   Errors == []

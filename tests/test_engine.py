@@ -152,3 +152,13 @@ def test_library_modules_and_threads(prolog):
     th.start()
     th.join()
     assert errors and "processes" in errors[0]
+
+
+def test_a_copied_module_replaces_the_original(prolog, backend, tmp_path: Path):
+    """Editing a copy of a domain's rules in another folder (same module name) works."""
+    for i, folder in enumerate(("a", "b")):
+        rules = tmp_path / folder / "rules.pl"
+        rules.parent.mkdir()
+        rules.write_text(f":- module(copied_{backend}, [v/1]).\nv({i}).\n")
+        prolog.consult(rules)
+        assert prolog.query_once(t(":", f"copied_{backend}", t("v", X))) == {"X": i}
