@@ -45,7 +45,7 @@ fi
 echo "$SWIPL_BIN" > .venv/pyrelrl-swipl-bin
 log "installing pyrelrl and its extras into .venv"
 .venv/bin/python -m pip install --disable-pip-version-check -q --upgrade pip >&2
-.venv/bin/python -m pip install --disable-pip-version-check -q -e ".[dev,plot]" >&2
+.venv/bin/python -m pip install --disable-pip-version-check -q -e ".[dev,plot,teleop]" >&2
 .venv/bin/python -c 'import janus_swi, pyswip, jsbsim, pymunk, numpy' \
   || { log "the installed packages do not import"; exit 1; }
 log "ready"
