@@ -21,13 +21,13 @@ Regions may overlap: the first region (in file order) containing a point labels 
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from pyrelrl.config import read_toml
 from pyrelrl.errors import ConfigError
 from pyrelrl.paths import domain_dir
 from pyrelrl.robot.geometry import clearance
@@ -103,15 +103,7 @@ def load_map(path_or_name: str | Path) -> RobotMap:
     p = Path(path_or_name)
     if not p.suffix and not p.exists():
         p = map_path(str(path_or_name))
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ConfigError(f"cannot read map: {e}", p) from e
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise ConfigError(f"TOML syntax error: {e}", p) from e
-    return parse_map(data, p)
+    return parse_map(read_toml(p, "map"), p)
 
 
 def _num(v: Any) -> bool:

@@ -106,3 +106,11 @@ def test_shipped_maps(name: str, size: tuple[float, float]) -> None:
         pts = [t.start[:2], t.goal] if t.kind == "navigate" else [t.start[:2], *t.leader]
         for a, b in itertools.pairwise(pts):
             assert planner.plan(a, b) is not None, (name, i, a, b)
+
+
+def test_toml_syntax_error_names_the_line(tmp_path):
+    bad = tmp_path / "broken.toml"
+    bad.write_text('name = "m"\nsize_m = = [15.0, 8.0]\n')
+    with pytest.raises(ConfigError) as info:
+        load_map(bad)
+    assert info.value.line == 2 and str(info.value).startswith(f"{bad}:2:")
