@@ -10,7 +10,7 @@ from typing import Any
 from pyrelrl.fileio import atomic_write_text
 
 # The best shipped flight policy; `pyrelrl flight tables` gives the full 100-trial tables.
-FLIGHT_POLICY = "exp1_extended_bc"
+FLIGHT_POLICY = "exp1_compact"
 
 
 def run_demo(out: Path, *, seed: int = 0, flight_trials: int = 3) -> dict[str, Any]:

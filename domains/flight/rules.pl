@@ -14,6 +14,12 @@ State term, built in Python from the navigation features (plain numbers, degrees
   - BankErr: bank minus the bank a heading-error law commands (extended rule set only);
   - ElevTrend: change of Elev since the previous step (deg per step, extended rule set only).
 
+  For the compact rule set (al_c, el_c) Python fills two slots differently: Elev is the
+  flight-path error against the PID pilot's commanded path (line of sight clipped to
+  +-12 deg, minus the flight path) and BankErr uses the heading-error law limited to
+  +-40 deg and 0 within 600 ft of the goal (wings level through the window); see
+  pyrelrl/flight/pilots.py (DiscretePilot) and pyrelrl/flight/relational.py.
+
 Kinds (learning problems):
 
   - el: the chapter's elevation controller (Exhibit 4): distance_goal + elevation_goal,
@@ -23,6 +29,12 @@ Kinds (learning problems):
   - al_x, el_x: an extended rule set (not the chapter's): al_x replaces plane_rol by
     bank_error (finer bands: level within 3 deg, far beyond 15 deg), el_x replaces
     elevation_goal by the finer elevation_error and adds elevation_trend and plane_bank.
+  - al_c, el_c: the compact rule set (not the chapter's): only what an inner control loop
+    needs, so every r-state is visited often and the experts' votes are well supported.
+    al_c = bank_error + plane_rol_trend (15 r-states; the goal enters only through the
+    commanded bank); el_c = path_error (flight-path error against the commanded path, the
+    line of sight to the goal; bands 0.5/3 deg) + elevation_trend + bank_level (level /
+    banked / steep: how much back pressure a turn needs), 45 r-states.
 
 The action of both controllers is move_stick(Label); the label is a band of stick X (al,
 al_x) or stick Y (el, el_x). Python turns a continuous stick into a label with the bands
@@ -51,6 +63,11 @@ feature(el_x, distance_goal).
 feature(el_x, elevation_error).
 feature(el_x, elevation_trend).
 feature(el_x, plane_bank).
+feature(al_c, bank_error).
+feature(al_c, plane_rol_trend).
+feature(el_c, path_error).
+feature(el_c, elevation_trend).
+feature(el_c, bank_level).
 
 %!  action_value(?Kind, ?Action) is nondet.
 %   The generalized actions of each kind (for the all-r-actions generator).
@@ -58,6 +75,8 @@ action_value(al, move_stick(V)) :- stick_x_label(V).
 action_value(el, move_stick(V)) :- stick_y_label(V).
 action_value(al_x, move_stick(V)) :- stick_x_label(V).
 action_value(el_x, move_stick(V)) :- stick_y_label(V).
+action_value(al_c, move_stick(V)) :- stick_x_label(V).
+action_value(el_c, move_stick(V)) :- stick_y_label(V).
 
 %!  feature_value(?Name, ?Value) is nondet.
 %   Every value a feature can take (for the all-r-actions generator).
@@ -70,6 +89,8 @@ feature_value(bank_error, V) :- member(V, [far_left, left, level, right, far_rig
 feature_value(elevation_error, V) :- member(V, [far_up, up, in_front, down, far_down]).
 feature_value(elevation_trend, V) :- member(V, [inc, std, dec]).
 feature_value(plane_bank, V) :- member(V, [level, banked]).
+feature_value(path_error, V) :- member(V, [far_up, up, in_front, down, far_down]).
+feature_value(bank_level, V) :- member(V, [level, banked, steep]).
 
 %!  stick_x_label(?Label) is nondet.
 stick_x_label(V) :- member(V, [farleft, left, nil, right, farright]).
@@ -136,6 +157,21 @@ elevation_trend(flight(_, _, _, _, _, _, T), V) :-
 plane_bank(flight(_, _, _, R, _, _, _), V) :-
     (   abs(R) =< 20 -> V = level
     ;   V = banked
+    ).
+
+%!  path_error(+State, -Err) is det.
+%   Commanded flight path (the line of sight to the goal) minus the flight path: far_up
+%   (> 3 deg: climb more), up (0.5-3), in_front (-0.5..0.5), down, far_down (< -3).
+path_error(flight(_, E, _, _, _, _, _), V) :-
+    band5(E, 0.5, 3, far_down, down, in_front, up, far_up, V).
+
+%!  bank_level(+State, -Bank) is det.
+%   level (|bank| =< 15 deg), banked (15-35 deg) or steep (> 35 deg).
+bank_level(flight(_, _, _, R, _, _, _), V) :-
+    A is abs(R),
+    (   A =< 15 -> V = level
+    ;   A =< 35 -> V = banked
+    ;   V = steep
     ).
 
 % -- stick bands (continuous stick -> label) and execution values -----------------------------

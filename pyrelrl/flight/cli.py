@@ -16,6 +16,7 @@ from pyrelrl.errors import ConfigError, PyrelrlError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
+from pyrelrl.flight.relational import RULE_SETS
 
 
 def _mission(ref: str | None, default: str) -> Mission:
@@ -217,7 +218,7 @@ def register(subparsers: Any) -> None:
 
     te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
     flying(te)
-    te.add_argument("--rules", default="chapter", choices=["chapter", "extended"])
+    te.add_argument("--rules", default="chapter", choices=sorted(RULE_SETS))
     te.add_argument("--learned", required=True, metavar="FILE.pl",
                     help="learned r-actions (read if present, extended)")
     te.add_argument("--turbulence", type=_turbulence, default=10)

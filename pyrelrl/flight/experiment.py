@@ -5,7 +5,7 @@ naming the file)::
 
     name = "exp1"
     description = "BC + exploration, maximum turbulence"
-    rules = "chapter"          # chapter (al, el) | extended (al_x, el_x)
+    rules = "chapter"          # chapter (al, el) | extended (al_x, el_x) | compact (al_c, el_c)
     mission = "eight_goals"    # a shipped mission stem, or a .toml path relative to this file
     turbulence = 10            # 0..10 during learning (BC traces have their own level)
     aircraft = "t6texan2"
@@ -46,6 +46,7 @@ from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
 from pyrelrl.flight.relational import (
+    RULE_SETS,
     FlightEnv,
     Rewards,
     ScriptedTeacher,
@@ -210,8 +211,8 @@ def parse_experiment(data: Mapping[str, Any], path: str | Path = "<experiment>")
         if k not in data:
             raise v.err(f"missing key '{k}'")
     top = {k: v.get(data, k, typ) for k, typ in _TOP.items()}
-    v.check(top["rules"] in ("chapter", "extended"),
-            f"key 'rules' must be 'chapter' or 'extended', not '{top['rules']}'")
+    v.check(top["rules"] in RULE_SETS,
+            f"key 'rules' must be one of {', '.join(RULE_SETS)}, not '{top['rules']}'")
     v.check(0 <= top["turbulence"] <= MAX_TURBULENCE, "key 'turbulence' must be in 0..10")
     v.check(top["aircraft"] in AIRCRAFT, f"unknown aircraft '{top['aircraft']}'")
     v.check(top["episodes"] >= 0, "key 'episodes' must not be negative")

@@ -127,13 +127,91 @@ class ImperfectPilot:
         return clip_stick(x, y)
 
 
-PILOT_NAMES = ("pid", "pid-noisy", "pid-laggy", "novice")
+# The chapter's five executed stick values per axis (mirrors rules.pl / relational.py).
+_X_STEPS = (-0.15, -0.05, -0.01, 0.05, 0.15)
+_Y_STEPS = (0.45, 0.35, 0.25, 0.15, 0.05)  # fardown .. farup
+DISCRETE_LEVEL_NEAR_FT = 600.0
+DISCRETE_PATH_CLIP_DEG = 12.0
+DISCRETE_MAX_BANK_DEG = 40.0  # the farup stick value cannot hold the path at 45 deg of bank
+
+
+def discrete_bank_command(f: Mapping[str, float]) -> float:
+    """Commanded bank of the discrete pilot and the compact rule set: the heading-error law
+    limited to +-DISCRETE_MAX_BANK_DEG, 0 within DISCRETE_LEVEL_NEAR_FT of the goal."""
+    if f["distance_ft"] < DISCRETE_LEVEL_NEAR_FT:
+        return 0.0
+    lim = DISCRETE_MAX_BANK_DEG
+    return max(-lim, min(lim, commanded_bank(f["orientation_deg"])))
+
+
+def discrete_path_error(f: Mapping[str, float]) -> float:
+    """Commanded flight path (line of sight to the goal within +-DISCRETE_PATH_CLIP_DEG, the
+    PID pilot's law) minus the flight path (deg, positive = climb more)."""
+    clip = DISCRETE_PATH_CLIP_DEG
+    return max(-clip, min(clip, f["los_elevation_deg"])) - f["flight_path_deg"]
+
+
+def _band(v: float, inner: float, outer: float) -> int:
+    """-2..2: the five symmetric bands (edges belong to the inner band)."""
+    if v > outer:
+        return 2
+    if v > inner:
+        return 1
+    if v >= -inner:
+        return 0
+    return -1 if v >= -outer else -2
+
+
+class DiscretePilot:
+    """A scripted expert that flies with the chapter's five stick values per axis only.
+
+    Not the chapter's (an extension for the compact rule set): ailerons are the PID roll loop
+    quantised to the nearest stick band, with the commanded bank limited to 40 deg (at 45 deg
+    even the farup stick value cannot hold the path) and 0 within 600 ft of the goal (wings
+    level through the window); the elevator is a bang-bang PD law on the flight-path
+    error against the PID's commanded path (line of sight clipped to +-12 deg): one stick step
+    up per band of error (0.5 / 3 deg), one per band of its trend (0.1 deg per step) and one
+    each for a bank beyond 15 and beyond 35 deg. Holding the path then means alternating two
+    neighbouring stick values, which a discrete relational policy can copy (the smooth PID's
+    stick lies between two executed values, so its votes are split).
+    """
+
+    name = "discrete"
+
+    def __init__(self, control_hz: int = 10) -> None:
+        self._roll = PidPilot(control_hz=control_hz)
+        self.reset()
+
+    def reset(self) -> None:
+        self._prev: float | None = None
+        self._goal = -1.0
+
+    def __call__(self, f: Mapping[str, float]) -> Stick:
+        g = self._roll.gains
+        aileron = (g.roll_p * (discrete_bank_command(f) - f["roll_deg"])
+                   - g.roll_d * f["roll_rate_dps"])
+        x = _X_STEPS[_band(aileron / AILERON_GAIN, 0.03, 0.1) + 2]
+        err = discrete_path_error(f)
+        same = self._prev is not None and f["goal_index"] == self._goal
+        trend = err - self._prev if same and self._prev is not None else 0.0
+        self._prev, self._goal = err, f["goal_index"]
+        bank = abs(f["roll_deg"])
+        up = (_band(err, 0.5, 3.0) + (1 if trend > 0.1 else -1 if trend < -0.1 else 0)
+              + (bank > 15.0) + (bank > 35.0))
+        y = _Y_STEPS[max(-2, min(2, up)) + 2]
+        return x, y
+
+
+PILOT_NAMES = ("pid", "pid-noisy", "pid-laggy", "novice", "discrete")
 
 
 def make_pilot(name: str, seed: int = 0, control_hz: int = 10) -> Controller:
-    """A scripted pilot by name: ``pid`` (best), ``pid-noisy``, ``pid-laggy``, ``novice``."""
+    """A scripted pilot by name: ``pid`` (best), ``pid-noisy``, ``pid-laggy``, ``novice``;
+    ``discrete`` flies with the five executed stick values only (see :class:`DiscretePilot`)."""
     if name == "pid":
         return PidPilot(control_hz=control_hz)
+    if name == "discrete":
+        return DiscretePilot(control_hz)
     steps = max(1, round(0.3 * control_hz))  # a 0.3 s reaction time
     if name == "pid-noisy":
         return ImperfectPilot(PidPilot(control_hz=control_hz), name, 0.02, 0.03, 0, seed)

@@ -10,7 +10,9 @@ goal (0 at the first step of each goal).
 
 Rule sets: ``chapter`` = kinds ``al`` + ``el`` (Exhibits 5 and 4, the faithful reproduction),
 ``extended`` = ``al_x`` + ``el_x`` (bank error instead of plane_rol; finer elevation bands and
-an elevation trend). The first kind of a set drives stick X (ailerons), the second stick Y.
+an elevation trend), ``compact`` = ``al_c`` + ``el_c`` (inner-loop features only: bank error
+and roll trend; flight-path error, its trend and the bank level). The first kind of a set
+drives stick X (ailerons), the second stick Y.
 
 Rewards (chapter): +20 when a goal is crossed within 100 ft, -1 for every other step, -10 for a
 crash (and, applied by the episode loop, for an r-state without applicable r-action). With
@@ -21,6 +23,7 @@ problems are learned separately, so each is credited for its own axis.
 
 from __future__ import annotations
 
+import math
 import sys
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -34,20 +37,26 @@ from pyrelrl.errors import ConfigError
 from pyrelrl.flight.fly import Controller, default_max_steps
 from pyrelrl.flight.mission import Mission
 from pyrelrl.flight.navigation import GoalResult, Navigator
-from pyrelrl.flight.pilots import make_pilot
+from pyrelrl.flight.pilots import discrete_bank_command, discrete_path_error, make_pilot
 from pyrelrl.flight.sim import FlightSim
 from pyrelrl.flight.traces import Trace
 from pyrelrl.learn import Domain, Frame, QTable, Transition
 from pyrelrl.paths import domain_dir
 
-RULE_SETS: dict[str, tuple[str, str]] = {"chapter": ("al", "el"), "extended": ("al_x", "el_x")}
-AXIS: dict[str, str] = {"al": "x", "al_x": "x", "el": "y", "el_x": "y"}
+RULE_SETS: dict[str, tuple[str, str]] = {"chapter": ("al", "el"), "extended": ("al_x", "el_x"),
+                                         "compact": ("al_c", "el_c")}
+AXIS: dict[str, str] = {"al": "x", "al_x": "x", "al_c": "x", "el": "y", "el_x": "y", "el_c": "y"}
 
 # Mirrors of the Prolog stick bands (tests check they agree with rules.pl).
 X_LABELS = ("farleft", "left", "nil", "right", "farright")
 Y_LABELS = ("fardown", "down", "nil", "up", "farup")
 X_VALUES = {"farleft": -0.15, "left": -0.05, "nil": -0.01, "right": 0.05, "farright": 0.15}
 Y_VALUES = {"fardown": 0.45, "down": 0.35, "nil": 0.25, "up": 0.15, "farup": 0.05}
+
+
+def uses_path_error(kinds: Iterable[str]) -> bool:
+    """True for a rule set whose Elev slot is the :func:`path_error` (the compact set)."""
+    return "el_c" in kinds
 
 
 def rules_path() -> Path:
@@ -99,10 +108,28 @@ def action_label(action: Any) -> str:
     return str(action.args[0])
 
 
-class StateBuilder:
-    """Features -> state term, remembering what the trend of the elevation needs."""
+def path_error(f: Mapping[str, float]) -> float:
+    """Compact rule set, Elev slot: the discrete pilot's flight-path error
+    (:func:`pyrelrl.flight.pilots.discrete_path_error`)."""
+    return discrete_path_error(f)
 
-    def __init__(self) -> None:
+
+def compact_bank_error(f: Mapping[str, float]) -> float:
+    """Compact rule set, BankErr slot: bank minus the discrete pilot's commanded bank (the
+    heading-error law within +-40 deg, 0 within 600 ft of the goal)."""
+    return f["roll_deg"] - discrete_bank_command(f)
+
+
+class StateBuilder:
+    """Features -> state term, remembering what the trend of the elevation needs.
+
+    With ``path=True`` (the compact rule set) the Elev slot (and its trend) is the
+    :func:`path_error` and the BankErr slot the :func:`compact_bank_error`; otherwise they
+    are the chapter's unclipped ``elevation_deg`` and the plain ``bank_error_deg``.
+    """
+
+    def __init__(self, path: bool = False) -> None:
+        self.path = path
         self.reset()
 
     def reset(self) -> None:
@@ -110,12 +137,13 @@ class StateBuilder:
         self._goal = -1.0
 
     def __call__(self, f: Mapping[str, float]) -> Term:
-        elev = f["elevation_deg"]
+        elev = path_error(f) if self.path else f["elevation_deg"]
         goal = f["goal_index"]
         trend = 0.0 if self._prev_elev is None or goal != self._goal else elev - self._prev_elev
         self._prev_elev, self._goal = elev, goal
+        bank_err = compact_bank_error(f) if self.path else f["bank_error_deg"]
         return Term("flight", f["distance_ft"], elev, f["orientation_deg"], f["roll_deg"],
-                    f["roll_trend_deg"], f["bank_error_deg"], trend)
+                    f["roll_trend_deg"], bank_err, trend)
 
 
 # -- rewards ------------------------------------------------------------------------------------
@@ -135,9 +163,15 @@ class Rewards:
     def shaped(self, kind: str, f: Mapping[str, float]) -> float:
         """Extra per-step penalty (extended experiments only): ``-shaping`` times the
         controller's own error, |orientation| / 30 deg for ailerons and |elevation| / 10 deg
-        for the elevator, each capped at 1. Zero in the chapter's scheme."""
+        for the elevator, each capped at 1 (compact kinds: |bank error| / 30 deg and
+        sqrt(|path error| / 10 deg), steepest near 0 where the elevator has to chatter
+        between two stick values). Zero in the chapter's scheme."""
         if not self.shaping:
             return 0.0
+        if kind == "al_c":  # compact set: the error of the controller's own loop
+            return -self.shaping * min(1.0, abs(compact_bank_error(f)) / 30.0)
+        if kind == "el_c":
+            return -self.shaping * math.sqrt(min(1.0, abs(path_error(f)) / 10.0))
         if AXIS[kind] == "x":
             return -self.shaping * min(1.0, abs(f["orientation_deg"]) / 30.0)
         return -self.shaping * min(1.0, abs(f["elevation_deg"]) / 10.0)
@@ -187,7 +221,7 @@ class FlightEnv:
         self.rewards = rewards or Rewards()
         self.sim = FlightSim(aircraft, control_hz)
         self.max_steps = max_steps or default_max_steps(mission, control_hz)
-        self.builder = StateBuilder()
+        self.builder = StateBuilder(uses_path_error(self.kinds))
         self.nav = Navigator(mission)
         self.features: dict[str, float] = {}
         self.steps = 0
@@ -240,7 +274,7 @@ class FlightEnv:
 
 def trace_frames(trace: Trace, kinds: Sequence[str], source: str = "") -> list[Frame]:
     """BC frames: state term and the expert's stick as a ``move_stick`` label per kind."""
-    builder = StateBuilder()
+    builder = StateBuilder(uses_path_error(kinds))
     frames = []
     for fr in trace.frames:
         state = builder(fr.features)
@@ -397,7 +431,7 @@ class PolicyPilot:
         self.tables = tables
         self.kinds = kinds
         self.seed = seed
-        self.builder = StateBuilder()
+        self.builder = StateBuilder(uses_path_error(kinds))
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
