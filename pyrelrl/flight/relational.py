@@ -460,3 +460,15 @@ class PolicyPilot:
 def count_by_kind(domain: Domain, kinds: Iterable[str]) -> dict[str, int]:
     """Number of r-actions per kind currently in the domain."""
     return {k: len(domain.r_action_ids(k)) for k in kinds}
+
+
+def sample_states(kind: str, n: int, seed: int) -> list[Term]:
+    """``n`` state terms for ``kind`` from a scripted flight of the 8-goal mission at maximum
+    turbulence (for ``pyrelrl check``, the soak benchmark and the property tests)."""
+    from pyrelrl.flight.traces import record_flight
+
+    trace = record_flight("eight_goals", pilot="pid-noisy", turbulence=10, seed=seed)
+    frames = trace_frames(trace, [kind])
+    rng = np.random.default_rng(seed)
+    picks = rng.choice(len(frames), size=min(n, len(frames)), replace=False)
+    return [frames[int(i)].state for i in sorted(picks)]
