@@ -83,14 +83,19 @@ def env_loop(domain: Domain, steps: int, kinds=("al", "el")) -> dict[str, float]
     episode = 0
     t0 = time.perf_counter()
     while done < steps:
-        res = run_episode(env, timed, agents, np.random.default_rng(episode), seed=episode,
-                          max_steps=steps - done)
+        res = run_episode(
+            env, timed, agents, np.random.default_rng(episode), seed=episode, max_steps=steps - done
+        )
         done += res.steps
         episode += 1
     total = time.perf_counter() - t0
-    return {"steps": done, "episodes": episode, "steps_per_second": round(done / total, 1),
-            "prolog_share": round(timed.seconds / total, 3),
-            "prolog_us_per_query": round(1e6 * timed.seconds / max(1, timed.calls), 1)}
+    return {
+        "steps": done,
+        "episodes": episode,
+        "steps_per_second": round(done / total, 1),
+        "prolog_share": round(timed.seconds / total, 3),
+        "prolog_us_per_query": round(1e6 * timed.seconds / max(1, timed.calls), 1),
+    }
 
 
 def main() -> None:
@@ -105,7 +110,8 @@ def main() -> None:
         clone(bc, trace_frames(record_flight(mission, pilot, 10, 100 + i), ("al", "el")))
     n_bc = {k: len(bc.r_action_ids(k)) for k in ("al", "el")}
     result = {
-        "jsbsim": jsbsim.__version__, "python": platform.python_version(),
+        "jsbsim": jsbsim.__version__,
+        "python": platform.python_version(),
         "raw_jsbsim_agent_steps_per_second": round(raw_jsbsim(args.steps), 1),
         "flightsim_steps_per_second": round(sim_only(args.steps), 1),
         "env_bc": {"r_actions": n_bc, **env_loop(bc, args.steps)},
@@ -116,7 +122,8 @@ def main() -> None:
     result["env_all_1200"] = {"r_actions": 1200, **env_loop(every, args.steps // 2)}
     raw = result["raw_jsbsim_agent_steps_per_second"]
     result["env_bc"]["fraction_of_raw_jsbsim"] = round(
-        result["env_bc"]["steps_per_second"] / raw, 3)
+        result["env_bc"]["steps_per_second"] / raw, 3
+    )
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=1) + "\n", encoding="utf-8")
     print(json.dumps(result, indent=1))

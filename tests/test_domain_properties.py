@@ -12,8 +12,11 @@ from pyrelrl.engine import get_prolog
 from pyrelrl.learn import Domain
 from pyrelrl.paths import domain_dir
 
-DOMAINS = [name for name in ("krk", "flight", "robot")
-           if sampler_for(name) is not None and (domain_dir(name) / "rules.pl").exists()]
+DOMAINS = [
+    name
+    for name in ("krk", "flight", "robot")
+    if sampler_for(name) is not None and (domain_dir(name) / "rules.pl").exists()
+]
 
 
 @pytest.fixture(scope="module", params=DOMAINS)
@@ -29,11 +32,19 @@ def shipped(request):
 def _postcondition_kind(d: Domain, kind: str) -> bool:
     from pyrelrl.engine import Var, t
 
-    return d.prolog.holds(t(",", t("current_predicate", t("/", "post_feature", 2)),
-                            t("post_feature", kind, Var("_"))), module=d.module)
+    return d.prolog.holds(
+        t(
+            ",",
+            t("current_predicate", t("/", "post_feature", 2)),
+            t("post_feature", kind, Var("_")),
+        ),
+        module=d.module,
+    )
 
 
-@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
 @given(seed=st.integers(0, 2**31 - 1))
 def test_each_state_has_one_r_state_and_consistent_r_actions(shipped, seed):
     name, d = shipped

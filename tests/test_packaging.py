@@ -38,24 +38,42 @@ RULES = textwrap.dedent("""
 
 def test_wheel_installs_and_runs_from_another_directory(tmp_path: Path):
     wheels = tmp_path / "wheels"
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels),
-                    str(ROOT)], check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
     wheel = next(wheels.glob("pyrelrl-*.whl"))
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     py = venv / "bin" / "python"
-    subprocess.run([str(py), "-m", "pip", "install", "-q", "--disable-pip-version-check",
-                    str(wheel)], check=True, capture_output=True)
+    subprocess.run(
+        [str(py), "-m", "pip", "install", "-q", "--disable-pip-version-check", str(wheel)],
+        check=True,
+        capture_output=True,
+    )
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     (elsewhere / "rules.pl").write_text(RULES)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
-    out = subprocess.run([str(py), "-c", SCRIPT, "rules.pl"], cwd=elsewhere, env=env,
-                         check=True, capture_output=True, text=True)
+    out = subprocess.run(
+        [str(py), "-c", SCRIPT, "rules.pl"],
+        cwd=elsewhere,
+        env=env,
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     assert out.stdout.splitlines() == [
         "janus ((size(big),), {1: ['go']})",
         "pyswip ((size(big),), {1: ['go']})",
     ]
-    cli = subprocess.run([str(venv / "bin" / "pyrelrl"), "--help"], cwd=elsewhere, env=env,
-                         capture_output=True, text=True, check=True)
+    cli = subprocess.run(
+        [str(venv / "bin" / "pyrelrl"), "--help"],
+        cwd=elsewhere,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert "check" in cli.stdout and "demo" in cli.stdout

@@ -227,8 +227,11 @@ def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
         toy.induce("navp", grid(x, 2, 3, 3), move("north"))
     # partial preconditions, a non-feature goal, and a cut: every shape of body
     partial = t(":-", t("r_action", 200, "nav", S, move("north")), t("goal_y", S, "north"))
-    other = t(":-", t("r_action", 201, "nav", S, move("east")),
-              t(",", t("goal_x", S, "east"), t("wall", S, "no")))
+    other = t(
+        ":-",
+        t("r_action", 201, "nav", S, move("east")),
+        t(",", t("goal_x", S, "east"), t("wall", S, "no")),
+    )
     cut = t(":-", t("r_action", 202, "nav", S, move("west")), t(",", "!", t("goal_x", S, "west")))
     for clause in (partial, other, cut):
         prolog.assertz(clause, module=toy.module)
@@ -237,8 +240,10 @@ def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
             for gx, gy in ((3, 3), (0, 5)):
                 s = grid(x, y, gx, gy)
                 naive = {}
-                for kind, goal in (("nav", t("r_action", Var("I"), "nav", s, A)),
-                                   ("navp", t("r_action", Var("I"), "navp", s, A, Var("_")))):
+                for kind, goal in (
+                    ("nav", t("r_action", Var("I"), "nav", s, A)),
+                    ("navp", t("r_action", Var("I"), "navp", s, A, Var("_"))),
+                ):
                     rows = prolog.query_all(goal, module=toy.module)
                     naive[kind] = {}
                     for r in rows:

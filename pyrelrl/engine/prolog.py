@@ -181,9 +181,11 @@ class Prolog:
 
     def _check_thread(self) -> None:
         if threading.get_ident() != self._owner:
-            raise RuntimeError("pyrelrl's Prolog engine is used only from the thread that "
-                               "created it; use processes (pyrelrl.experiments.sweep) for "
-                               "parallel work")
+            raise RuntimeError(
+                "pyrelrl's Prolog engine is used only from the thread that "
+                "created it; use processes (pyrelrl.experiments.sweep) for "
+                "parallel work"
+            )
 
     def use_library(self, name: str) -> None:
         """Load ``library(Name)`` (e.g. ``"clpfd"``) into ``user``."""

@@ -63,16 +63,24 @@ def cmd_record(args: argparse.Namespace) -> int:
     if args.pilot in ("keyboard", "joystick"):
         from pyrelrl.flight.recorder import record_by_hand
 
-        trace = record_by_hand(mission, turbulence=args.turbulence, seed=args.seed,
-                               joystick=args.pilot == "joystick", max_steps=args.max_steps)
+        trace = record_by_hand(
+            mission,
+            turbulence=args.turbulence,
+            seed=args.seed,
+            joystick=args.pilot == "joystick",
+            max_steps=args.max_steps,
+        )
     else:
-        trace = record_flight(mission, args.pilot, args.turbulence, args.seed,
-                              max_steps=args.max_steps)
+        trace = record_flight(
+            mission, args.pilot, args.turbulence, args.seed, max_steps=args.max_steps
+        )
     write_trace(args.out, trace)
     n = len(mission.waypoints)
     w100 = sum(g.within_100 for g in trace.goals)
-    print(f"wrote {args.out}: {len(trace.frames)} frames, {w100}/{n} goals within 100 ft"
-          + (f", crashed ({trace.crash_reason})" if trace.crashed else ""))
+    print(
+        f"wrote {args.out}: {len(trace.frames)} frames, {w100}/{n} goals within 100 ft"
+        + (f", crashed ({trace.crash_reason})" if trace.crashed else "")
+    )
     return 0
 
 
@@ -82,13 +90,16 @@ def cmd_train(args: argparse.Namespace) -> int:
     exp = load_experiment(args.config)
     if args.mission:
         exp = _with_mission(exp, args.mission)
-    meta = run_experiment(exp, args.out, episodes=args.episodes, resume=args.resume,
-                          progress=not args.quiet)
+    meta = run_experiment(
+        exp, args.out, episodes=args.episodes, resume=args.resume, progress=not args.quiet
+    )
     s = meta["setup"]
-    print(f"{exp.name}: r-actions {meta['r_actions_final']} (BC {s.get('bc', '-')}, "
-          f"exploration {s.get('exploration', {}).get('induced', '-')}); "
-          f"{meta['flights']} flights; {meta['training']['steps_per_second']} steps/s; "
-          f"policy in {args.out}")
+    print(
+        f"{exp.name}: r-actions {meta['r_actions_final']} (BC {s.get('bc', '-')}, "
+        f"exploration {s.get('exploration', {}).get('induced', '-')}); "
+        f"{meta['flights']} flights; {meta['training']['steps_per_second']} steps/s; "
+        f"policy in {args.out}"
+    )
     return 0
 
 
@@ -112,12 +123,21 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
     policy = _policy(args.policy)
     mission = _mission(args.mission, "eight_goals")
-    result = evaluate(policy, mission, turbulence=args.turbulence, trials=args.trials,
-                      seed=args.seed, progress=not args.quiet)
+    result = evaluate(
+        policy,
+        mission,
+        turbulence=args.turbulence,
+        trials=args.trials,
+        seed=args.seed,
+        progress=not args.quiet,
+    )
     _write_json(args.json, result)
-    print(f"{mission.name} turbulence {args.turbulence}: {result['pct_within_100ft']}% within "
-          f"100 ft, {result['pct_within_200ft']}% within 200 ft, {result['crashes']} crashes "
-          f"in {args.trials} trials", file=sys.stderr)
+    print(
+        f"{mission.name} turbulence {args.turbulence}: {result['pct_within_100ft']}% within "
+        f"100 ft, {result['pct_within_200ft']}% within 200 ft, {result['crashes']} crashes "
+        f"in {args.trials} trials",
+        file=sys.stderr,
+    )
     return 0
 
 
@@ -126,8 +146,7 @@ def cmd_tables(args: argparse.Namespace) -> int:
 
     policy = _policy(args.policy)
     missions = (_mission(args.mission, "eight_goals"), _mission(args.new_mission, "four_goals"))
-    result = tables(policy, missions, trials=args.trials, seed=args.seed,
-                    progress=not args.quiet)
+    result = tables(policy, missions, trials=args.trials, seed=args.seed, progress=not args.quiet)
     text = format_tables(result)
     print(text)
     if args.json:
@@ -142,8 +161,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
     policy = _policy(args.policy)
     mission = _mission(args.mission, "eight_goals")
-    info = plot_flights(policy, mission, args.out, turbulence=args.turbulence, seed=args.seed,
-                        pilot=args.pilot)
+    info = plot_flights(
+        policy, mission, args.out, turbulence=args.turbulence, seed=args.seed, pilot=args.pilot
+    )
     print(f"wrote {info['png']}")
     return 0
 
@@ -158,8 +178,9 @@ def cmd_teach(args: argparse.Namespace) -> int:
     domain = Domain(rules_path(), learned=args.learned)
     env = FlightEnv(mission, kinds, turbulence=args.turbulence)
     teacher = InteractiveTeacher(env, always=args.always)
-    report = explore(env, domain, teacher, seed=args.seed, patience=args.patience,
-                     max_episodes=args.flights)
+    report = explore(
+        env, domain, teacher, seed=args.seed, patience=args.patience, max_episodes=args.flights
+    )
     print(f"induced {report.induced} in {report.episodes} flights; clauses in {args.learned}")
     return 0
 
@@ -170,8 +191,9 @@ def register(subparsers: Any) -> None:
     sub = p.add_subparsers(dest="flight_command", required=True, metavar="COMMAND")
 
     def flying(sp: argparse.ArgumentParser, default: str = "eight_goals") -> None:
-        sp.add_argument("--mission", metavar="FILE",
-                        help=f"mission TOML (default: the shipped {default})")
+        sp.add_argument(
+            "--mission", metavar="FILE", help=f"mission TOML (default: the shipped {default})"
+        )
         sp.add_argument("--seed", type=int, default=0)
         sp.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -219,8 +241,12 @@ def register(subparsers: Any) -> None:
     te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
     flying(te)
     te.add_argument("--rules", default="chapter", choices=sorted(RULE_SETS))
-    te.add_argument("--learned", required=True, metavar="FILE.pl",
-                    help="learned r-actions (read if present, extended)")
+    te.add_argument(
+        "--learned",
+        required=True,
+        metavar="FILE.pl",
+        help="learned r-actions (read if present, extended)",
+    )
     te.add_argument("--turbulence", type=_turbulence, default=10)
     te.add_argument("--flights", type=_positive, default=5)
     te.add_argument("--patience", type=_positive, default=20)

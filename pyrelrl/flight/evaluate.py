@@ -80,8 +80,9 @@ def trial_seed(seed: int, trial: int) -> int:
     return int(np.random.SeedSequence([seed, trial, 5]).generate_state(1)[0])
 
 
-def fly_policy(policy: Policy, mission: Mission, turbulence: int, seed: int,
-               sim: FlightSim | None = None) -> tuple[FlightResult, int]:
+def fly_policy(
+    policy: Policy, mission: Mission, turbulence: int, seed: int, sim: FlightSim | None = None
+) -> tuple[FlightResult, int]:
     """One greedy flight; returns the result and the number of steps without an r-action."""
     pilot = PolicyPilot(policy.domain, policy.tables, policy.kinds, seed)
     sim = sim or FlightSim(policy.aircraft)
@@ -90,8 +91,15 @@ def fly_policy(policy: Policy, mission: Mission, turbulence: int, seed: int,
     return result, pilot.no_action
 
 
-def evaluate(policy: Policy, mission: Mission, *, turbulence: int, trials: int, seed: int = 0,
-             progress: bool = False) -> dict[str, Any]:
+def evaluate(
+    policy: Policy,
+    mission: Mission,
+    *,
+    turbulence: int,
+    trials: int,
+    seed: int = 0,
+    progress: bool = False,
+) -> dict[str, Any]:
     """Fly ``trials`` times; percentages over goals and trials (unreached goals are misses)."""
     n = len(mission.waypoints)
     w100 = np.zeros(n)
@@ -122,11 +130,15 @@ def evaluate(policy: Policy, mission: Mission, *, turbulence: int, trials: int, 
         "seed": seed,
         "pct_within_100ft": round(100 * float(w100.sum()) / (n * t), 2),
         "pct_within_200ft": round(100 * float(w200.sum()) / (n * t), 2),
-        "per_goal": [{"goal": i + 1,
-                      "pct_within_100ft": round(100 * float(w100[i]) / t, 2),
-                      "pct_within_200ft": round(100 * float(w200[i]) / t, 2),
-                      "median_miss_ft": round(float(np.median(miss[i])), 1) if miss[i] else None}
-                     for i in range(n)],
+        "per_goal": [
+            {
+                "goal": i + 1,
+                "pct_within_100ft": round(100 * float(w100[i]) / t, 2),
+                "pct_within_200ft": round(100 * float(w200[i]) / t, 2),
+                "median_miss_ft": round(float(np.median(miss[i])), 1) if miss[i] else None,
+            }
+            for i in range(n)
+        ],
         "crashes": crashes,
         "no_action_steps": no_action,
         "steps": steps,
@@ -139,16 +151,25 @@ def chapter_average(table: dict[int, list[tuple[float, float]]], level: int) -> 
     return (sum(r[0] for r in rows) / len(rows), sum(r[1] for r in rows) / len(rows))
 
 
-def tables(policy: Policy, missions: tuple[Mission, Mission], *, trials: int = 100,
-           seed: int = 0, progress: bool = False) -> dict[str, Any]:
+def tables(
+    policy: Policy,
+    missions: tuple[Mission, Mission],
+    *,
+    trials: int = 100,
+    seed: int = 0,
+    progress: bool = False,
+) -> dict[str, Any]:
     """Tables 1 and 2 (all turbulence levels) with the chapter's figures beside ours."""
     out: dict[str, Any] = {"trials": trials, "seed": seed, "policy": str(policy.folder)}
-    for key, mission, chapter in (("table1", missions[0], CHAPTER_TABLE1),
-                                  ("table2", missions[1], CHAPTER_TABLE2)):
+    for key, mission, chapter in (
+        ("table1", missions[0], CHAPTER_TABLE1),
+        ("table2", missions[1], CHAPTER_TABLE2),
+    ):
         levels = {}
         for level in TURBULENCE_LEVELS:
-            r = evaluate(policy, mission, turbulence=level, trials=trials, seed=seed,
-                         progress=progress)
+            r = evaluate(
+                policy, mission, turbulence=level, trials=trials, seed=seed, progress=progress
+            )
             ch = chapter[level] if len(chapter[level]) == len(mission.waypoints) else None
             r["chapter_per_goal"] = ch
             r["chapter_average"] = chapter_average(chapter, level)
@@ -162,10 +183,13 @@ def format_tables(result: dict[str, Any]) -> str:
     lines = []
     for key, title in (("table1", "Table 1"), ("table2", "Table 2")):
         t = result[key]
-        lines.append(f"{title}: mission {t['mission']}, {result['trials']} trials per level "
-                     f"(ours / chapter, % within 100 ft | 200 ft)")
-        head = "Stage   " + "".join(f"| T{lv:<2} 100ft/ch.     200ft/ch.".ljust(27)
-                                    for lv in TURBULENCE_LEVELS)
+        lines.append(
+            f"{title}: mission {t['mission']}, {result['trials']} trials per level "
+            f"(ours / chapter, % within 100 ft | 200 ft)"
+        )
+        head = "Stage   " + "".join(
+            f"| T{lv:<2} 100ft/ch.     200ft/ch.".ljust(27) for lv in TURBULENCE_LEVELS
+        )
         lines.append(head)
         levels = t["levels"]
         n = len(levels["0"]["per_goal"])
@@ -177,15 +201,18 @@ def format_tables(result: dict[str, Any]) -> str:
                 ch = r["chapter_per_goal"]
                 c100 = f"{ch[i][0]:g}" if ch else "-"
                 c200 = f"{ch[i][1]:g}" if ch else "-"
-                cells.append(f"| {g['pct_within_100ft']:5.1f}/{c100:<6} "
-                             f"{g['pct_within_200ft']:5.1f}/{c200:<6}")
+                cells.append(
+                    f"| {g['pct_within_100ft']:5.1f}/{c100:<6} "
+                    f"{g['pct_within_200ft']:5.1f}/{c200:<6}"
+                )
             lines.append(f"Goal{i + 1:<4}" + "".join(cells))
         cells = []
         for lv in TURBULENCE_LEVELS:
             r = levels[str(lv)]
             a100, a200 = r["chapter_average"]
-            cells.append(f"| {r['pct_within_100ft']:5.1f}/{a100:<6g} "
-                         f"{r['pct_within_200ft']:5.1f}/{a200:<6g}")
+            cells.append(
+                f"| {r['pct_within_100ft']:5.1f}/{a100:<6g} {r['pct_within_200ft']:5.1f}/{a200:<6g}"
+            )
         lines.append("Aver.   " + "".join(cells))
         crashes = ", ".join(f"T{lv}: {levels[str(lv)]['crashes']}" for lv in TURBULENCE_LEVELS)
         lines.append(f"crashes {crashes}")
@@ -193,8 +220,15 @@ def format_tables(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def plot_flights(policy: Policy, mission: Mission, path: str | Path, *, turbulence: int = 10,
-                 seed: int = 0, pilot: str = "pid") -> dict[str, Any]:
+def plot_flights(
+    policy: Policy,
+    mission: Mission,
+    path: str | Path,
+    *,
+    turbulence: int = 10,
+    seed: int = 0,
+    pilot: str = "pid",
+) -> dict[str, Any]:
     """Figure 3/6-like PNG: expert trace and learned policy, plan view and altitude."""
     import matplotlib
 
@@ -202,24 +236,40 @@ def plot_flights(policy: Policy, mission: Mission, path: str | Path, *, turbulen
     import matplotlib.pyplot as plt
 
     expert = record_flight(mission, pilot, turbulence, seed, policy.aircraft)
-    ex = [(f.raw["north_ft"], f.raw["east_ft"], f.raw["alt_ft"], f.raw["t_s"])
-          for f in expert.frames]
+    ex = [
+        (f.raw["north_ft"], f.raw["east_ft"], f.raw["alt_ft"], f.raw["t_s"]) for f in expert.frames
+    ]
     learned, _ = fly_policy(policy, mission, turbulence, seed)
     dt = 1.0 / 10
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 5))
-    a1.plot([p[1] for p in ex], [p[0] for p in ex], "-", color="tab:blue",
-            label=f"expert ({pilot})")
-    a1.plot([p[1] for p in learned.trajectory], [p[0] for p in learned.trajectory], "--",
-            color="tab:red", label="learned policy")
-    a1.plot([w.east_ft for w in mission.waypoints], [w.north_ft for w in mission.waypoints],
-            "ks", label="waypoints")
+    a1.plot(
+        [p[1] for p in ex], [p[0] for p in ex], "-", color="tab:blue", label=f"expert ({pilot})"
+    )
+    a1.plot(
+        [p[1] for p in learned.trajectory],
+        [p[0] for p in learned.trajectory],
+        "--",
+        color="tab:red",
+        label="learned policy",
+    )
+    a1.plot(
+        [w.east_ft for w in mission.waypoints],
+        [w.north_ft for w in mission.waypoints],
+        "ks",
+        label="waypoints",
+    )
     a1.set_xlabel("east (ft)")
     a1.set_ylabel("north (ft)")
     a1.set_aspect("equal", adjustable="datalim")
     a1.legend()
     a2.plot([p[3] for p in ex], [p[2] for p in ex], "-", color="tab:blue", label="expert")
-    a2.plot([i * dt for i in range(len(learned.trajectory))],
-            [p[2] for p in learned.trajectory], "--", color="tab:red", label="learned policy")
+    a2.plot(
+        [i * dt for i in range(len(learned.trajectory))],
+        [p[2] for p in learned.trajectory],
+        "--",
+        color="tab:red",
+        label="learned policy",
+    )
     for g in expert.goals:
         a2.plot(g.step * dt, mission.waypoints[g.index].altitude_ft, "bs", ms=5)
     for g in learned.goals:
@@ -227,12 +277,17 @@ def plot_flights(policy: Policy, mission: Mission, path: str | Path, *, turbulen
     a2.set_xlabel("time (s)")
     a2.set_ylabel("altitude (ft)")
     a2.legend()
-    fig.suptitle(f"{mission.name}, turbulence {turbulence}: learned "
-                 f"{100 * learned.within_100_rate:.0f}% within 100 ft, expert "
-                 f"{100 * sum(g.within_100 for g in expert.goals) / len(mission.waypoints):.0f}%")
+    fig.suptitle(
+        f"{mission.name}, turbulence {turbulence}: learned "
+        f"{100 * learned.within_100_rate:.0f}% within 100 ft, expert "
+        f"{100 * sum(g.within_100 for g in expert.goals) / len(mission.waypoints):.0f}%"
+    )
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=90)
     plt.close(fig)
-    return {"png": str(path), "learned_pct_within_100ft": 100 * learned.within_100_rate,
-            "learned_crashed": learned.crashed}
+    return {
+        "png": str(path),
+        "learned_pct_within_100ft": 100 * learned.within_100_rate,
+        "learned_crashed": learned.crashed,
+    }

@@ -195,9 +195,19 @@ class _V:
             raise self.err(msg)
 
 
-_TOP = {"name": str, "description": str, "rules": str, "mission": str, "turbulence": int,
-        "aircraft": str, "seed": int, "episodes": int, "algorithm": str,
-        "checkpoint_every": int, "block": int}
+_TOP = {
+    "name": str,
+    "description": str,
+    "rules": str,
+    "mission": str,
+    "turbulence": int,
+    "aircraft": str,
+    "seed": int,
+    "episodes": int,
+    "algorithm": str,
+    "checkpoint_every": int,
+    "block": int,
+}
 _TABLES = {"learning", "rewards", "traces", "r_actions"}
 
 
@@ -211,56 +221,96 @@ def parse_experiment(data: Mapping[str, Any], path: str | Path = "<experiment>")
         if k not in data:
             raise v.err(f"missing key '{k}'")
     top = {k: v.get(data, k, typ) for k, typ in _TOP.items()}
-    v.check(top["rules"] in RULE_SETS,
-            f"key 'rules' must be one of {', '.join(RULE_SETS)}, not '{top['rules']}'")
+    v.check(
+        top["rules"] in RULE_SETS,
+        f"key 'rules' must be one of {', '.join(RULE_SETS)}, not '{top['rules']}'",
+    )
     v.check(0 <= top["turbulence"] <= MAX_TURBULENCE, "key 'turbulence' must be in 0..10")
     v.check(top["aircraft"] in AIRCRAFT, f"unknown aircraft '{top['aircraft']}'")
     v.check(top["episodes"] >= 0, "key 'episodes' must not be negative")
-    v.check(top["algorithm"] in ALGORITHMS,
-            f"key 'algorithm' must be one of {', '.join(ALGORITHMS)}")
-    v.check(top["checkpoint_every"] > 0 and top["block"] > 0,
-            "keys 'checkpoint_every' and 'block' must be positive")
+    v.check(
+        top["algorithm"] in ALGORITHMS, f"key 'algorithm' must be one of {', '.join(ALGORITHMS)}"
+    )
+    v.check(
+        top["checkpoint_every"] > 0 and top["block"] > 0,
+        "keys 'checkpoint_every' and 'block' must be positive",
+    )
 
     lt = v.table(data, "learning", {"alpha", "gamma", "epsilon", "lam", "q_init"})
     learning = Learning(**{k: v.get(lt, k, float, "learning.") for k in lt})
-    v.check(0 < learning.alpha <= 1 and 0 <= learning.gamma <= 1 and 0 <= learning.epsilon <= 1
-            and 0 <= learning.lam <= 1, "learning rates must lie in [0, 1] (alpha > 0)")
+    v.check(
+        0 < learning.alpha <= 1
+        and 0 <= learning.gamma <= 1
+        and 0 <= learning.epsilon <= 1
+        and 0 <= learning.lam <= 1,
+        "learning rates must lie in [0, 1] (alpha > 0)",
+    )
 
     rt = v.table(data, "rewards", {"goal", "step", "crash", "per_axis", "shaping"})
-    rewards = Rewards(goal=v.get(rt, "goal", float, "rewards."),
-                      step=v.get(rt, "step", float, "rewards."),
-                      crash=v.get(rt, "crash", float, "rewards."),
-                      per_axis=v.get(rt, "per_axis", bool, "rewards."),
-                      shaping=v.get(rt, "shaping", float, "rewards."))
+    rewards = Rewards(
+        goal=v.get(rt, "goal", float, "rewards."),
+        step=v.get(rt, "step", float, "rewards."),
+        crash=v.get(rt, "crash", float, "rewards."),
+        per_axis=v.get(rt, "per_axis", bool, "rewards."),
+        shaping=v.get(rt, "shaping", float, "rewards."),
+    )
 
     tt = v.table(data, "traces", {"pilots", "turbulence", "seed", "files"})
     pilots = v.strings(tt, "pilots", "traces.")
     for p in pilots:
-        v.check(p in PILOT_NAMES, f"unknown pilot '{p}' in traces.pilots "
-                                  f"(known: {', '.join(PILOT_NAMES)})")
-    traces = TraceSpec(pilots, v.get(tt, "turbulence", int, "traces."),
-                       v.get(tt, "seed", int, "traces."), v.strings(tt, "files", "traces."))
+        v.check(
+            p in PILOT_NAMES,
+            f"unknown pilot '{p}' in traces.pilots (known: {', '.join(PILOT_NAMES)})",
+        )
+    traces = TraceSpec(
+        pilots,
+        v.get(tt, "turbulence", int, "traces."),
+        v.get(tt, "seed", int, "traces."),
+        v.strings(tt, "files", "traces."),
+    )
     v.check(0 <= traces.turbulence <= MAX_TURBULENCE, "key 'traces.turbulence' must be 0..10")
 
-    at = v.table(data, "r_actions", {"source", "exploration", "teacher", "patience",
-                                     "max_exploration_flights", "seed_q", "prior",
-                                     "teach_during_training"})
-    ra = RActions(v.get(at, "source", str, "r_actions."),
-                  v.get(at, "exploration", bool, "r_actions."),
-                  v.get(at, "teacher", str, "r_actions."),
-                  v.get(at, "patience", int, "r_actions."),
-                  v.get(at, "max_exploration_flights", int, "r_actions."),
-                  v.get(at, "seed_q", bool, "r_actions."),
-                  v.get(at, "prior", float, "r_actions."),
-                  v.get(at, "teach_during_training", bool, "r_actions."))
+    at = v.table(
+        data,
+        "r_actions",
+        {
+            "source",
+            "exploration",
+            "teacher",
+            "patience",
+            "max_exploration_flights",
+            "seed_q",
+            "prior",
+            "teach_during_training",
+        },
+    )
+    ra = RActions(
+        v.get(at, "source", str, "r_actions."),
+        v.get(at, "exploration", bool, "r_actions."),
+        v.get(at, "teacher", str, "r_actions."),
+        v.get(at, "patience", int, "r_actions."),
+        v.get(at, "max_exploration_flights", int, "r_actions."),
+        v.get(at, "seed_q", bool, "r_actions."),
+        v.get(at, "prior", float, "r_actions."),
+        v.get(at, "teach_during_training", bool, "r_actions."),
+    )
     v.check(ra.source in ("bc", "all"), "key 'r_actions.source' must be 'bc' or 'all'")
     v.check(ra.teacher in PILOT_NAMES, f"unknown teacher pilot '{ra.teacher}'")
-    v.check(ra.patience > 0 and ra.max_exploration_flights >= 0,
-            "exploration patience must be positive")
-    v.check(bool(pilots) or bool(traces.files) or (ra.source == "all" and not ra.seed_q),
-            "BC and Q seeding need traces: traces.pilots or traces.files")
-    return Experiment(**top, learning=learning, rewards=rewards, traces=traces,
-                      r_actions=ra, path=Path(path) if str(path) != "<experiment>" else None)
+    v.check(
+        ra.patience > 0 and ra.max_exploration_flights >= 0, "exploration patience must be positive"
+    )
+    v.check(
+        bool(pilots) or bool(traces.files) or (ra.source == "all" and not ra.seed_q),
+        "BC and Q seeding need traces: traces.pilots or traces.files",
+    )
+    return Experiment(
+        **top,
+        learning=learning,
+        rewards=rewards,
+        traces=traces,
+        r_actions=ra,
+        path=Path(path) if str(path) != "<experiment>" else None,
+    )
 
 
 def load_experiment(path: str | Path) -> Experiment:
@@ -285,8 +335,7 @@ POLICY_META = "policy.json"
 def _traces(exp: Experiment, mission: Mission, out: Path) -> list[tuple[str, Trace]]:
     found = []
     for i, pilot in enumerate(exp.traces.pilots):
-        tr = record_flight(mission, pilot, exp.traces.turbulence, exp.traces.seed + i,
-                           exp.aircraft)
+        tr = record_flight(mission, pilot, exp.traces.turbulence, exp.traces.seed + i, exp.aircraft)
         name = f"traces/{i:02d}_{pilot}.jsonl"
         write_trace(out / name, tr)
         found.append((name, tr))
@@ -296,8 +345,13 @@ def _traces(exp: Experiment, mission: Mission, out: Path) -> list[tuple[str, Tra
     return found
 
 
-def _prior(domain: Domain, tables: Mapping[str, QTable], traces: list[tuple[str, Trace]],
-           kinds: tuple[str, str], weight: float) -> None:
+def _prior(
+    domain: Domain,
+    tables: Mapping[str, QTable],
+    traces: list[tuple[str, Trace]],
+    kinds: tuple[str, str],
+    weight: float,
+) -> None:
     """Q(s, a) += weight * (share of the experts' frames in s that chose a)."""
     counts: dict[str, Counter[tuple[Any, int]]] = {k: Counter() for k in kinds}
     for name, tr in traces:
@@ -316,37 +370,62 @@ def _prior(domain: Domain, tables: Mapping[str, QTable], traces: list[tuple[str,
 
 
 def _fresh(out: Path) -> None:
-    for name in ("learned.pl", SETUP_FILE, INITIAL_Q, "checkpoints/checkpoint.json",
-                 "checkpoints/checkpoint.prev.json"):
+    for name in (
+        "learned.pl",
+        SETUP_FILE,
+        INITIAL_Q,
+        "checkpoints/checkpoint.json",
+        "checkpoints/checkpoint.prev.json",
+    ):
         p = out / name
         if p.exists():
             p.unlink()
 
 
-def prepare(exp: Experiment, domain: Domain, out: Path, progress: bool = False
-            ) -> tuple[dict[str, QTable], dict[str, Any]]:
+def prepare(
+    exp: Experiment, domain: Domain, out: Path, progress: bool = False
+) -> tuple[dict[str, QTable], dict[str, Any]]:
     """Traces, r-actions and initial Q-tables (the stage before RL); writes setup.json."""
     kinds = exp.kinds
     mission = exp.load_mission()
     t0 = time.monotonic()
-    traces = _traces(exp, mission, out) if (exp.r_actions.source == "bc" or exp.r_actions.seed_q
-                                            or exp.r_actions.prior) else []
-    setup: dict[str, Any] = {"traces": [n for n, _ in traces],
-                             "trace_frames": sum(len(t.frames) for _, t in traces)}
+    traces = (
+        _traces(exp, mission, out)
+        if (exp.r_actions.source == "bc" or exp.r_actions.seed_q or exp.r_actions.prior)
+        else []
+    )
+    setup: dict[str, Any] = {
+        "traces": [n for n, _ in traces],
+        "trace_frames": sum(len(t.frames) for _, t in traces),
+    }
     if exp.r_actions.source == "bc":
         frames = [f for n, tr in traces for f in trace_frames(tr, kinds, n)]
         clone(domain, frames, progress=progress, total=len(frames))
         setup["bc"] = count_by_kind(domain, kinds)
         if exp.r_actions.exploration:
-            env = FlightEnv(mission, kinds, turbulence=exp.turbulence, aircraft=exp.aircraft,
-                            rewards=exp.rewards)
+            env = FlightEnv(
+                mission,
+                kinds,
+                turbulence=exp.turbulence,
+                aircraft=exp.aircraft,
+                rewards=exp.rewards,
+            )
             teacher = ScriptedTeacher(env, exp.r_actions.teacher)
-            rep = explore(env, domain, teacher, seed=exp.seed,
-                          patience=exp.r_actions.patience,
-                          max_episodes=exp.r_actions.max_exploration_flights,
-                          progress=progress)
-            setup["exploration"] = {"flights": rep.episodes, "converged": rep.converged,
-                                    "induced": rep.induced, "per_flight": rep.per_episode}
+            rep = explore(
+                env,
+                domain,
+                teacher,
+                seed=exp.seed,
+                patience=exp.r_actions.patience,
+                max_episodes=exp.r_actions.max_exploration_flights,
+                progress=progress,
+            )
+            setup["exploration"] = {
+                "flights": rep.episodes,
+                "converged": rep.converged,
+                "induced": rep.induced,
+                "per_flight": rep.per_episode,
+            }
     else:
         for k in kinds:
             domain.all_r_actions(k)
@@ -354,8 +433,9 @@ def prepare(exp: Experiment, domain: Domain, out: Path, progress: bool = False
     tables = {k: QTable(exp.learning.q_init) for k in kinds}
     if exp.r_actions.seed_q:
         episodes = [trace_transitions(tr, kinds, exp.rewards) for _, tr in traces]
-        setup["seed_q_skipped"] = seed_q(domain, tables, episodes, alpha=exp.learning.alpha,
-                                         gamma=exp.learning.gamma)
+        setup["seed_q_skipped"] = seed_q(
+            domain, tables, episodes, alpha=exp.learning.alpha, gamma=exp.learning.gamma
+        )
     if exp.r_actions.prior:
         _prior(domain, tables, traces, kinds, exp.r_actions.prior)
     setup["prepare_seconds"] = round(time.monotonic() - t0, 2)
@@ -364,8 +444,14 @@ def prepare(exp: Experiment, domain: Domain, out: Path, progress: bool = False
     return tables, setup
 
 
-def run_experiment(exp: Experiment, out: str | Path, *, episodes: int | None = None,
-                   resume: bool = False, progress: bool = True) -> dict[str, Any]:
+def run_experiment(
+    exp: Experiment,
+    out: str | Path,
+    *,
+    episodes: int | None = None,
+    resume: bool = False,
+    progress: bool = True,
+) -> dict[str, Any]:
     """Prepare (unless resuming), train, write curves and export the policy into ``out``."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -386,32 +472,61 @@ def run_experiment(exp: Experiment, out: str | Path, *, episodes: int | None = N
     hyper: dict[str, float] = {"alpha": lr.alpha, "gamma": lr.gamma, "epsilon": lr.epsilon}
     if exp.algorithm == "qlambda":
         hyper["lam"] = lr.lam
-    agents = {k: make_agent(exp.algorithm, QTable.from_json(tables[k].to_json()), **hyper)
-              for k in exp.kinds}
-    env = FlightEnv(exp.load_mission(), exp.kinds, turbulence=exp.turbulence,
-                    aircraft=exp.aircraft, rewards=exp.rewards)
+    agents = {
+        k: make_agent(exp.algorithm, QTable.from_json(tables[k].to_json()), **hyper)
+        for k in exp.kinds
+    }
+    env = FlightEnv(
+        exp.load_mission(),
+        exp.kinds,
+        turbulence=exp.turbulence,
+        aircraft=exp.aircraft,
+        rewards=exp.rewards,
+    )
     # Extension: the scripted teacher stays on during RL, answering (and inducing an r-action)
     # wherever none applies instead of ending the flight.
-    teacher = (ScriptedTeacher(env, exp.r_actions.teacher)
-               if exp.r_actions.teach_during_training else None)
+    teacher = (
+        ScriptedTeacher(env, exp.r_actions.teacher) if exp.r_actions.teach_during_training else None
+    )
     t0 = time.monotonic()
-    result = train(env, domain, agents, episodes=n, seed=exp.seed, teacher=teacher,
-                   checkpoint_dir=out / "checkpoints", checkpoint_every=exp.checkpoint_every,
-                   resume=resume, progress=progress, no_action_reward=exp.rewards.crash,
-                   metric=lambda row: float(row.get("w100", 0.0)), label=f"training {exp.name}")
+    result = train(
+        env,
+        domain,
+        agents,
+        episodes=n,
+        seed=exp.seed,
+        teacher=teacher,
+        checkpoint_dir=out / "checkpoints",
+        checkpoint_every=exp.checkpoint_every,
+        resume=resume,
+        progress=progress,
+        no_action_reward=exp.rewards.crash,
+        metric=lambda row: float(row.get("w100", 0.0)),
+        label=f"training {exp.name}",
+    )
     seconds = time.monotonic() - t0
     curves = learning_curves(result.history, exp.block)
     atomic_write_text(out / "curves.json", json.dumps(curves, indent=1))
     plot_curves(curves, out / "curves.png", exp.name)
     export_policy(domain, {k: a.q for k, a in agents.items()}, out)
-    steps = sum(int(r["steps"]) for r in result.history[result.resumed_from:])
-    meta = {"experiment": exp.name, "description": exp.description, "rules": exp.rules,
-            "kinds": list(exp.kinds), "flights": len(result.history), "config": exp.as_dict(),
-            "setup": setup, "r_actions_final": count_by_kind(domain, exp.kinds),
-            "training": {"flights_this_run": n - result.resumed_from,
-                         "resumed_from": result.resumed_from, "seconds": round(seconds, 1),
-                         "steps": steps,
-                         "steps_per_second": round(steps / seconds, 1) if seconds else 0.0}}
+    steps = sum(int(r["steps"]) for r in result.history[result.resumed_from :])
+    meta = {
+        "experiment": exp.name,
+        "description": exp.description,
+        "rules": exp.rules,
+        "kinds": list(exp.kinds),
+        "flights": len(result.history),
+        "config": exp.as_dict(),
+        "setup": setup,
+        "r_actions_final": count_by_kind(domain, exp.kinds),
+        "training": {
+            "flights_this_run": n - result.resumed_from,
+            "resumed_from": result.resumed_from,
+            "seconds": round(seconds, 1),
+            "steps": steps,
+            "steps_per_second": round(steps / seconds, 1) if seconds else 0.0,
+        },
+    }
     atomic_write_text(out / POLICY_META, json.dumps(meta, indent=1))
     return meta
 
@@ -421,23 +536,26 @@ def learning_curves(history: list[dict[str, Any]], block: int) -> dict[str, Any]
     within 100 ft laterally (aileron) and vertically (elevation), as in Figures 4-5."""
     blocks = []
     for start in range(0, len(history), block):
-        rows = history[start:start + block]
+        rows = history[start : start + block]
 
         def mean(key: str, rows: list[dict[str, Any]] = rows) -> float:
             return round(sum(float(r.get(key, 0.0)) for r in rows) / len(rows), 4)
 
-        blocks.append({
-            "first": start + 1, "last": start + len(rows),
-            "pct_within_100ft": round(100 * mean("w100"), 2),
-            "pct_within_200ft": round(100 * mean("w200"), 2),
-            "pct_lateral_100ft": round(100 * mean("lat100"), 2),
-            "pct_vertical_100ft": round(100 * mean("vert100"), 2),
-            "all_goals_aileron": sum(bool(r.get("all_lat100")) for r in rows),
-            "all_goals_elevation": sum(bool(r.get("all_vert100")) for r in rows),
-            "crashes": sum(bool(r.get("crashed")) for r in rows),
-            "no_action_ends": sum(int(r.get("no_action", 0)) > 0 for r in rows),
-            "mean_steps": mean("steps"),
-        })
+        blocks.append(
+            {
+                "first": start + 1,
+                "last": start + len(rows),
+                "pct_within_100ft": round(100 * mean("w100"), 2),
+                "pct_within_200ft": round(100 * mean("w200"), 2),
+                "pct_lateral_100ft": round(100 * mean("lat100"), 2),
+                "pct_vertical_100ft": round(100 * mean("vert100"), 2),
+                "all_goals_aileron": sum(bool(r.get("all_lat100")) for r in rows),
+                "all_goals_elevation": sum(bool(r.get("all_vert100")) for r in rows),
+                "crashes": sum(bool(r.get("crashed")) for r in rows),
+                "no_action_ends": sum(int(r.get("no_action", 0)) > 0 for r in rows),
+                "mean_steps": mean("steps"),
+            }
+        )
     return {"block": block, "flights": len(history), "blocks": blocks}
 
 

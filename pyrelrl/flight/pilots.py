@@ -188,16 +188,21 @@ class DiscretePilot:
 
     def __call__(self, f: Mapping[str, float]) -> Stick:
         g = self._roll.gains
-        aileron = (g.roll_p * (discrete_bank_command(f) - f["roll_deg"])
-                   - g.roll_d * f["roll_rate_dps"])
+        aileron = (
+            g.roll_p * (discrete_bank_command(f) - f["roll_deg"]) - g.roll_d * f["roll_rate_dps"]
+        )
         x = _X_STEPS[_band(aileron / AILERON_GAIN, 0.03, 0.1) + 2]
         err = discrete_path_error(f)
         same = self._prev is not None and f["goal_index"] == self._goal
         trend = err - self._prev if same and self._prev is not None else 0.0
         self._prev, self._goal = err, f["goal_index"]
         bank = abs(f["roll_deg"])
-        up = (_band(err, 0.5, 3.0) + (1 if trend > 0.1 else -1 if trend < -0.1 else 0)
-              + (bank > 15.0) + (bank > 35.0))
+        up = (
+            _band(err, 0.5, 3.0)
+            + (1 if trend > 0.1 else -1 if trend < -0.1 else 0)
+            + (bank > 15.0)
+            + (bank > 35.0)
+        )
         y = _Y_STEPS[max(-2, min(2, up)) + 2]
         return x, y
 

@@ -27,9 +27,15 @@ class PygameStick:
 
     name = "human-keyboard"
 
-    def __init__(self, *, joystick: bool = False, realtime: bool = True, control_hz: int = 10,
-                 show: bool = True, on_frame: Callable[[PygameStick], None] | None = None
-                 ) -> None:
+    def __init__(
+        self,
+        *,
+        joystick: bool = False,
+        realtime: bool = True,
+        control_hz: int = 10,
+        show: bool = True,
+        on_frame: Callable[[PygameStick], None] | None = None,
+    ) -> None:
         try:
             import pygame
         except ImportError as exc:
@@ -77,10 +83,12 @@ class PygameStick:
         if self.screen is None or self.font is None:
             return
         self.screen.fill((20, 20, 30))
-        text = [f"goal {int(f['goal_index']) + 1}  distance {f['distance_ft']:.0f} ft",
-                f"elevation {f['elevation_deg']:+.1f}  orientation {f['orientation_deg']:+.1f}",
-                f"roll {f['roll_deg']:+.1f}  speed {f['airspeed_kt']:.0f} kt",
-                f"stick X {self.x:+.2f}  Y {self.y:.2f}   (Esc ends)"]
+        text = [
+            f"goal {int(f['goal_index']) + 1}  distance {f['distance_ft']:.0f} ft",
+            f"elevation {f['elevation_deg']:+.1f}  orientation {f['orientation_deg']:+.1f}",
+            f"roll {f['roll_deg']:+.1f}  speed {f['airspeed_kt']:.0f} kt",
+            f"stick X {self.x:+.2f}  Y {self.y:.2f}   (Esc ends)",
+        ]
         for i, line in enumerate(text):
             self.screen.blit(self.font.render(line, True, (230, 230, 230)), (10, 10 + 30 * i))
         self.pg.display.flip()
@@ -99,14 +107,23 @@ class PygameStick:
         return self.x, self.y
 
 
-def record_by_hand(mission: Mission, *, turbulence: int = 0, seed: int = 0,
-                   joystick: bool = False, realtime: bool = True, max_steps: int | None = None,
-                   show: bool = True, aircraft: str = "t6texan2",
-                   on_frame: Callable[[PygameStick], None] | None = None) -> Trace:
+def record_by_hand(
+    mission: Mission,
+    *,
+    turbulence: int = 0,
+    seed: int = 0,
+    joystick: bool = False,
+    realtime: bool = True,
+    max_steps: int | None = None,
+    show: bool = True,
+    aircraft: str = "t6texan2",
+    on_frame: Callable[[PygameStick], None] | None = None,
+) -> Trace:
     """Fly ``mission`` by hand; Escape ends the flight early (the trace is still complete)."""
     stick = PygameStick(joystick=joystick, realtime=realtime, show=show, on_frame=on_frame)
-    header = TraceHeader(mission.name, mission.window_ft, aircraft, turbulence, stick.name, seed,
-                         10)
+    header = TraceHeader(
+        mission.name, mission.window_ft, aircraft, turbulence, stick.name, seed, 10
+    )
     trace = Trace(header)
     sim = FlightSim(aircraft, 10, seed)
     reading = sim.reset(mission.start, turbulence, seed)

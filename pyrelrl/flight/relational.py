@@ -43,8 +43,11 @@ from pyrelrl.flight.traces import Trace
 from pyrelrl.learn import Domain, Frame, QTable, Transition
 from pyrelrl.paths import domain_dir
 
-RULE_SETS: dict[str, tuple[str, str]] = {"chapter": ("al", "el"), "extended": ("al_x", "el_x"),
-                                         "compact": ("al_c", "el_c")}
+RULE_SETS: dict[str, tuple[str, str]] = {
+    "chapter": ("al", "el"),
+    "extended": ("al_x", "el_x"),
+    "compact": ("al_c", "el_c"),
+}
 AXIS: dict[str, str] = {"al": "x", "al_x": "x", "al_c": "x", "el": "y", "el_x": "y", "el_c": "y"}
 
 # Mirrors of the Prolog stick bands (tests check they agree with rules.pl).
@@ -142,8 +145,16 @@ class StateBuilder:
         trend = 0.0 if self._prev_elev is None or goal != self._goal else elev - self._prev_elev
         self._prev_elev, self._goal = elev, goal
         bank_err = compact_bank_error(f) if self.path else f["bank_error_deg"]
-        return Term("flight", f["distance_ft"], elev, f["orientation_deg"], f["roll_deg"],
-                    f["roll_trend_deg"], bank_err, trend)
+        return Term(
+            "flight",
+            f["distance_ft"],
+            elev,
+            f["orientation_deg"],
+            f["roll_deg"],
+            f["roll_trend_deg"],
+            bank_err,
+            trend,
+        )
 
 
 # -- rewards ------------------------------------------------------------------------------------
@@ -210,9 +221,17 @@ def outcome_info(goals: Sequence[GoalResult], n_goals: int, crashed: bool) -> di
 class FlightEnv:
     """A mission flown by two relational controllers (``RelationalEnv`` protocol)."""
 
-    def __init__(self, mission: Mission, kinds: tuple[str, str] = ("al", "el"), *,
-                 turbulence: int = 0, aircraft: str = "t6texan2", control_hz: int = 10,
-                 rewards: Rewards | None = None, max_steps: int | None = None) -> None:
+    def __init__(
+        self,
+        mission: Mission,
+        kinds: tuple[str, str] = ("al", "el"),
+        *,
+        turbulence: int = 0,
+        aircraft: str = "t6texan2",
+        control_hz: int = 10,
+        rewards: Rewards | None = None,
+        max_steps: int | None = None,
+    ) -> None:
         if len(kinds) != 2 or AXIS.get(kinds[0]) != "x" or AXIS.get(kinds[1]) != "y":
             raise ConfigError(f"kinds must be (aileron kind, elevation kind), not {kinds}")
         self.mission = mission
@@ -242,11 +261,14 @@ class FlightEnv:
 
     def stick(self, actions: Mapping[str, Any]) -> tuple[float, float]:
         """Stick (X, Y) that executes one action per kind."""
-        return (X_VALUES[action_label(actions[self.kinds[0]])],
-                Y_VALUES[action_label(actions[self.kinds[1]])])
+        return (
+            X_VALUES[action_label(actions[self.kinds[0]])],
+            Y_VALUES[action_label(actions[self.kinds[1]])],
+        )
 
-    def step(self, actions: Mapping[str, Any]
-             ) -> tuple[Term, dict[str, float], bool, bool, dict[str, Any]]:
+    def step(
+        self, actions: Mapping[str, Any]
+    ) -> tuple[Term, dict[str, float], bool, bool, dict[str, Any]]:
         """Hold the chosen stick for one control period."""
         out = self.sim.step(*self.stick(actions))
         self.steps += 1
@@ -283,8 +305,9 @@ def trace_frames(trace: Trace, kinds: Sequence[str], source: str = "") -> list[F
     return frames
 
 
-def trace_transitions(trace: Trace, kinds: Sequence[str],
-                      rewards: Rewards | None = None) -> list[Transition]:
+def trace_transitions(
+    trace: Trace, kinds: Sequence[str], rewards: Rewards | None = None
+) -> list[Transition]:
     """Q-seeding transitions of a trace with the environment's rewards."""
     rewards = rewards or Rewards()
     frames = trace_frames(trace, kinds)
@@ -332,8 +355,9 @@ class ScriptedTeacher:
             self._key = key
         return self._stick
 
-    def advise(self, kind: str, state: Any, rstate: Any,
-               applicable: Mapping[int, list[Any]]) -> Any | None:
+    def advise(
+        self, kind: str, state: Any, rstate: Any, applicable: Mapping[int, list[Any]]
+    ) -> Any | None:
         stick = self._current()
         if applicable:
             return None
@@ -350,8 +374,15 @@ class InteractiveTeacher:
     where no r-action applies.
     """
 
-    def __init__(self, env: FlightEnv | None = None, *, input_fn: Callable[[str], str] = input,
-                 out: TextIO | None = None, always: bool = False, max_tries: int = 5) -> None:
+    def __init__(
+        self,
+        env: FlightEnv | None = None,
+        *,
+        input_fn: Callable[[str], str] = input,
+        out: TextIO | None = None,
+        always: bool = False,
+        max_tries: int = 5,
+    ) -> None:
         self.env = env
         self.input_fn = input_fn
         self.out = out or sys.stdout
@@ -368,7 +399,8 @@ class InteractiveTeacher:
                 f"goal {int(f['goal_index']) + 1}: distance {f['distance_ft']:.0f} ft, "
                 f"elevation {f['elevation_deg']:+.1f} deg, orientation "
                 f"{f['orientation_deg']:+.1f} deg, roll {f['roll_deg']:+.1f} deg "
-                f"(trend {f['roll_trend_deg']:+.1f}), airspeed {f['airspeed_kt']:.0f} kt")
+                f"(trend {f['roll_trend_deg']:+.1f}), airspeed {f['airspeed_kt']:.0f} kt"
+            )
         lines.append("r-state: " + ", ".join(str(a) for a in rstate))
         if applicable:
             acts = ", ".join(f"{i}: {action_label(a[0])}" for i, a in sorted(applicable.items()))
@@ -376,8 +408,11 @@ class InteractiveTeacher:
         else:
             lines.append("no r-action applies here: choose the stick")
         labels = X_LABELS if AXIS[kind] == "x" else Y_LABELS
-        lines.append("choices: " + "  ".join(f"{i}={lab}" for i, lab in enumerate(labels, 1))
-                     + "  (empty or q = no advice)")
+        lines.append(
+            "choices: "
+            + "  ".join(f"{i}={lab}" for i, lab in enumerate(labels, 1))
+            + "  (empty or q = no advice)"
+        )
         return "\n".join(lines)
 
     def parse(self, kind: str, answer: str) -> str | None:
@@ -390,11 +425,11 @@ class InteractiveTeacher:
             return labels[int(a) - 1]
         if a in labels:
             return a
-        raise ValueError(f"'{answer.strip()}' is not one of 1-{len(labels)} or "
-                         f"{', '.join(labels)}")
+        raise ValueError(f"'{answer.strip()}' is not one of 1-{len(labels)} or {', '.join(labels)}")
 
-    def advise(self, kind: str, state: Any, rstate: Any,
-               applicable: Mapping[int, list[Any]]) -> Any | None:
+    def advise(
+        self, kind: str, state: Any, rstate: Any, applicable: Mapping[int, list[Any]]
+    ) -> Any | None:
         if applicable and not self.always:
             return None
         self.asked += 1
@@ -425,8 +460,9 @@ class PolicyPilot:
     counts the event in ``no_action``.
     """
 
-    def __init__(self, domain: Domain, tables: Mapping[str, QTable],
-                 kinds: tuple[str, str], seed: int = 0) -> None:
+    def __init__(
+        self, domain: Domain, tables: Mapping[str, QTable], kinds: tuple[str, str], seed: int = 0
+    ) -> None:
         self.domain = domain
         self.tables = tables
         self.kinds = kinds

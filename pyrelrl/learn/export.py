@@ -23,8 +23,10 @@ def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
     for kind, q in tables.items():
         for s in q.rstates():
             if owner.setdefault(s, kind) != kind:
-                raise ValueError(f"kinds {owner[s]} and {kind} share r-state {list(s)}: their "
-                                 "q/3 facts would be ambiguous; export them to separate folders")
+                raise ValueError(
+                    f"kinds {owner[s]} and {kind} share r-state {list(s)}: their "
+                    "q/3 facts would be ambiguous; export them to separate folders"
+                )
     for kind in sorted(tables):
         q = tables[kind]
         for (s, a), v in sorted(q.values.items(), key=lambda kv: (repr(kv[0][0]), kv[0][1])):

@@ -26,9 +26,18 @@ def state(dist=5000.0, elev=0.0, orient=0.0, roll=0.0, trend=0.0, bank_err=0.0, 
 
 
 def feats(**kw: float) -> dict[str, float]:
-    f = {"distance_ft": 5000.0, "elevation_deg": 0.0, "orientation_deg": 0.0, "roll_deg": 0.0,
-         "roll_trend_deg": 0.0, "bank_error_deg": 0.0, "los_elevation_deg": 0.0,
-         "flight_path_deg": 0.0, "roll_rate_dps": 0.0, "goal_index": 0.0}
+    f = {
+        "distance_ft": 5000.0,
+        "elevation_deg": 0.0,
+        "orientation_deg": 0.0,
+        "roll_deg": 0.0,
+        "roll_trend_deg": 0.0,
+        "bank_error_deg": 0.0,
+        "los_elevation_deg": 0.0,
+        "flight_path_deg": 0.0,
+        "roll_rate_dps": 0.0,
+        "goal_index": 0.0,
+    }
     f.update(kw)
     return f
 
@@ -36,31 +45,51 @@ def feats(**kw: float) -> dict[str, float]:
 def test_compact_rstates(domain: Domain) -> None:
     assert rel.rule_set("compact") == ("al_c", "el_c")
     s = state(elev=0.7, roll=-36, trend=-1.5, bank_err=16, etrend=0.05)
-    assert domain.rstate("al_c", s) == (t("bank_error", "far_right"),
-                                        t("plane_rol_trend", "dec"))
-    assert domain.rstate("el_c", s) == (t("bank_level", "steep"), t("elevation_trend", "std"),
-                                        t("path_error", "up"))
+    assert domain.rstate("al_c", s) == (t("bank_error", "far_right"), t("plane_rol_trend", "dec"))
+    assert domain.rstate("el_c", s) == (
+        t("bank_level", "steep"),
+        t("elevation_trend", "std"),
+        t("path_error", "up"),
+    )
     assert domain.all_r_actions("al_c") == 75 and domain.all_r_actions("el_c") == 225
 
 
-@pytest.mark.parametrize(("value", "expected"), [
-    (3.5, "far_up"), (3.0, "up"), (0.6, "up"), (0.5, "in_front"), (-0.5, "in_front"),
-    (-0.6, "down"), (-3.0, "down"), (-3.1, "far_down")])
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [
+        (3.5, "far_up"),
+        (3.0, "up"),
+        (0.6, "up"),
+        (0.5, "in_front"),
+        (-0.5, "in_front"),
+        (-0.6, "down"),
+        (-3.0, "down"),
+        (-3.1, "far_down"),
+    ],
+)
 def test_path_error_bands(domain: Domain, value: float, expected: str) -> None:
     rs = dict((a.name, a.args[0]) for a in domain.rstate("el_c", state(elev=value)))
     assert rs["path_error"] == expected
 
 
-@pytest.mark.parametrize(("roll", "expected"), [
-    (15.0, "level"), (-15.5, "banked"), (35.0, "banked"), (-35.5, "steep")])
+@pytest.mark.parametrize(
+    ("roll", "expected"), [(15.0, "level"), (-15.5, "banked"), (35.0, "banked"), (-35.5, "steep")]
+)
 def test_bank_level_bands(domain: Domain, roll: float, expected: str) -> None:
     rs = dict((a.name, a.args[0]) for a in domain.rstate("el_c", state(roll=roll)))
     assert rs["bank_level"] == expected
 
 
 def test_compact_state_slots_and_shaping() -> None:
-    f = feats(distance_ft=5000.0, elevation_deg=20.0, los_elevation_deg=20.0,
-              flight_path_deg=2.0, orientation_deg=30.0, roll_deg=10.0, bank_error_deg=-35.0)
+    f = feats(
+        distance_ft=5000.0,
+        elevation_deg=20.0,
+        los_elevation_deg=20.0,
+        flight_path_deg=2.0,
+        orientation_deg=30.0,
+        roll_deg=10.0,
+        bank_error_deg=-35.0,
+    )
     s = rel.StateBuilder(path=True)(f)
     assert s.args[1] == pytest.approx(10.0)  # line of sight clipped to 12 deg, minus 2
     assert s.args[5] == pytest.approx(10.0 - 40.0)  # commanded bank limited to 40 deg
@@ -70,7 +99,7 @@ def test_compact_state_slots_and_shaping() -> None:
     assert discrete_bank_command(near) == 0.0 and rel.compact_bank_error(near) == 10.0
     r = rel.Rewards(shaping=2.0)
     assert r.shaped("el_c", f) == pytest.approx(-2.0)
-    assert r.shaped("el_c", feats(los_elevation_deg=2.5)) == pytest.approx(-2 * math.sqrt(.25))
+    assert r.shaped("el_c", feats(los_elevation_deg=2.5)) == pytest.approx(-2 * math.sqrt(0.25))
     assert r.shaped("al_c", f) == pytest.approx(-2.0)
     assert r.shaped("el_x", f) == pytest.approx(-2.0) and rel.Rewards().shaped("el_c", f) == 0
 

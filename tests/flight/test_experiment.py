@@ -69,20 +69,28 @@ def test_shipped_configs_are_valid() -> None:
     assert not load_experiment(experiments_dir() / "exp3.toml").r_actions.exploration
 
 
-@pytest.mark.parametrize(("edit", "message"), [
-    (lambda s: "bogus = 1\n" + s, "unknown key 'bogus'"),
-    (lambda s: s.replace("[learning]", "[learning]\nbeta = 0.1"), "unknown key 'learning.beta'"),
-    (lambda s: s.replace("turbulence = 10\naircraft", "turbulence = \"high\"\naircraft"),
-     "key 'turbulence' must be an integer"),
-    (lambda s: s.replace("alpha = 0.1\n", "alpha = \"fast\"\n"), "key 'learning.alpha' must be"),
-    (lambda s: s.replace("per_axis = true", "per_axis = 1"), "rewards.per_axis' must be true"),
-    (lambda s: s.replace("seed = 0\n", ""), "missing key 'seed'"),
-    (lambda s: s.replace("patience = 20\n", ""), "missing key 'r_actions.patience'"),
-    (lambda s: s.replace('rules = "chapter"', 'rules = "mine"'), "key 'rules' must be"),
-    (lambda s: s.replace('pilots = ["pid"]', 'pilots = ["ace"]'), "unknown pilot 'ace'"),
-    (lambda s: s.replace('source = "bc"', 'source = "some"'), "r_actions.source"),
-    (lambda s: s.replace("name =", "name = = "), "invalid TOML"),
-])
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (lambda s: "bogus = 1\n" + s, "unknown key 'bogus'"),
+        (
+            lambda s: s.replace("[learning]", "[learning]\nbeta = 0.1"),
+            "unknown key 'learning.beta'",
+        ),
+        (
+            lambda s: s.replace("turbulence = 10\naircraft", 'turbulence = "high"\naircraft'),
+            "key 'turbulence' must be an integer",
+        ),
+        (lambda s: s.replace("alpha = 0.1\n", 'alpha = "fast"\n'), "key 'learning.alpha' must be"),
+        (lambda s: s.replace("per_axis = true", "per_axis = 1"), "rewards.per_axis' must be true"),
+        (lambda s: s.replace("seed = 0\n", ""), "missing key 'seed'"),
+        (lambda s: s.replace("patience = 20\n", ""), "missing key 'r_actions.patience'"),
+        (lambda s: s.replace('rules = "chapter"', 'rules = "mine"'), "key 'rules' must be"),
+        (lambda s: s.replace('pilots = ["pid"]', 'pilots = ["ace"]'), "unknown pilot 'ace'"),
+        (lambda s: s.replace('source = "bc"', 'source = "some"'), "r_actions.source"),
+        (lambda s: s.replace("name =", "name = = "), "invalid TOML"),
+    ],
+)
 def test_validation_errors_name_the_file(cfg_dir: Path, edit, message: str) -> None:
     path = write(cfg_dir, edit(config_text()))
     with pytest.raises(ConfigError) as exc:
@@ -112,19 +120,40 @@ def test_train_resume_equals_uninterrupted_and_eval(cfg_dir: Path) -> None:
 
     policy = load_policy(straight)
     res = evaluate(policy, load_mission(cfg_dir / "short.toml"), turbulence=5, trials=2, seed=1)
-    for key in ("mission", "turbulence", "trials", "pct_within_100ft", "pct_within_200ft",
-                "per_goal", "crashes"):
+    for key in (
+        "mission",
+        "turbulence",
+        "trials",
+        "pct_within_100ft",
+        "pct_within_200ft",
+        "per_goal",
+        "crashes",
+    ):
         assert key in res
     assert res["trials"] == 2 and len(res["per_goal"]) == 1
     assert set(res["per_goal"][0]) >= {"goal", "pct_within_100ft", "pct_within_200ft"}
-    again = evaluate(policy, load_mission(cfg_dir / "short.toml"), turbulence=5, trials=2,
-                     seed=1)
+    again = evaluate(policy, load_mission(cfg_dir / "short.toml"), turbulence=5, trials=2, seed=1)
     assert again["per_goal"] == res["per_goal"]
 
     out = cfg_dir / "eval.json"
-    rc = cli.main(["eval", "--policy", str(straight), "--mission", str(cfg_dir / "short.toml"),
-                   "--turbulence", "10", "--trials", "1", "--seed", "2", "--json", str(out),
-                   "--quiet"])
+    rc = cli.main(
+        [
+            "eval",
+            "--policy",
+            str(straight),
+            "--mission",
+            str(cfg_dir / "short.toml"),
+            "--turbulence",
+            "10",
+            "--trials",
+            "1",
+            "--seed",
+            "2",
+            "--json",
+            str(out),
+            "--quiet",
+        ]
+    )
     assert rc == 0
     data = json.loads(out.read_text())
     assert data["turbulence"] == 10 and data["trials"] == 1 and data["mission"] == "short"
@@ -141,7 +170,8 @@ def test_cli_errors_are_clear(cfg_dir: Path, capsys) -> None:
 
 def test_learning_curves_blocks() -> None:
     rows = [{"w100": 1.0, "w200": 1.0, "all_lat100": True, "steps": 10}] * 3 + [
-        {"w100": 0.0, "w200": 0.5, "crashed": True, "steps": 4}]
+        {"w100": 0.0, "w200": 0.5, "crashed": True, "steps": 4}
+    ]
     c = learning_curves(rows, 2)
     assert [b["pct_within_100ft"] for b in c["blocks"]] == [100.0, 50.0]
     assert c["blocks"][1]["crashes"] == 1 and c["blocks"][0]["all_goals_aileron"] == 2
@@ -154,5 +184,9 @@ def test_teacher_during_training_fills_gaps(cfg_dir: Path) -> None:
     before, after = meta["setup"]["r_actions"], meta["r_actions_final"]
     assert set(after) == {"al_x", "el_x"}
     assert all(after[k] >= before[k] for k in after)
-    assert all(int(r["no_action"]) == 0 for r in json.loads(
-        (cfg_dir / "taught" / "checkpoints" / "checkpoint.json").read_text())["payload"]["history"])
+    assert all(
+        int(r["no_action"]) == 0
+        for r in json.loads((cfg_dir / "taught" / "checkpoints" / "checkpoint.json").read_text())[
+            "payload"
+        ]["history"]
+    )

@@ -7,9 +7,12 @@ import pytest
 from pyrelrl.flight.mission import parse_mission
 from pyrelrl.flight.traces import read_trace, write_trace
 
-MISSION = {"name": "short", "window_ft": 100,
-           "start": {"altitude_ft": 5000, "speed_kt": 180, "heading_deg": 0},
-           "waypoint": [{"north_ft": 4000, "east_ft": 0, "altitude_ft": 5000}]}
+MISSION = {
+    "name": "short",
+    "window_ft": 100,
+    "start": {"altitude_ft": 5000, "speed_kt": 180, "heading_deg": 0},
+    "waypoint": [{"north_ft": 4000, "east_ft": 0, "altitude_ft": 5000}],
+}
 
 
 def test_record_by_hand_headless(monkeypatch, tmp_path) -> None:
@@ -24,8 +27,9 @@ def test_record_by_hand_headless(monkeypatch, tmp_path) -> None:
         seen.append(stick.x)
 
     seen: list[float] = []
-    trace = record_by_hand(parse_mission(MISSION, "m.toml"), realtime=False, max_steps=30,
-                           on_frame=push_right)
+    trace = record_by_hand(
+        parse_mission(MISSION, "m.toml"), realtime=False, max_steps=30, on_frame=push_right
+    )
     assert len(trace.frames) == 30 and trace.header.pilot == "human-keyboard"
     assert trace.frames[4].stick_x == pytest.approx(0.1)
     assert trace.frames[0].stick_y == pytest.approx(0.25)

@@ -15,9 +15,12 @@ from pyrelrl.flight.navigation import GoalResult
 from pyrelrl.flight.traces import record_flight
 from pyrelrl.learn import Domain, QTable, clone, make_agent, run_episode
 
-SHORT = {"name": "short", "window_ft": 100,
-         "start": {"altitude_ft": 5000, "speed_kt": 180, "heading_deg": 0},
-         "waypoint": [{"north_ft": 4000, "east_ft": 300, "altitude_ft": 5050}]}
+SHORT = {
+    "name": "short",
+    "window_ft": 100,
+    "start": {"altitude_ft": 5000, "speed_kt": 180, "heading_deg": 0},
+    "waypoint": [{"north_ft": 4000, "east_ft": 300, "altitude_ft": 5050}],
+}
 
 
 @pytest.fixture(scope="module")
@@ -26,8 +29,16 @@ def short():
 
 
 def goal(lat: float, vert: float, crossed: bool = True) -> GoalResult:
-    return GoalResult(0, 10, crossed, lat, vert, False, abs(lat) <= 100 and abs(vert) <= 100,
-                      abs(lat) <= 200 and abs(vert) <= 200)
+    return GoalResult(
+        0,
+        10,
+        crossed,
+        lat,
+        vert,
+        False,
+        abs(lat) <= 100 and abs(vert) <= 100,
+        abs(lat) <= 200 and abs(vert) <= 200,
+    )
 
 
 def test_rewards_per_axis_and_joint() -> None:
@@ -40,8 +51,10 @@ def test_rewards_per_axis_and_joint() -> None:
     joint = rel.Rewards(per_axis=False)
     assert joint.for_goal("al", goal(50, 300)) == -1.0
     assert joint.for_goal("el_x", goal(50, 90)) == 20.0
-    assert rel.Rewards(shaping=0.5).shaped("al", {"orientation_deg": 60.0,
-                                                  "elevation_deg": 0.0}) == -0.5
+    assert (
+        rel.Rewards(shaping=0.5).shaped("al", {"orientation_deg": 60.0, "elevation_deg": 0.0})
+        == -0.5
+    )
 
 
 def test_env_flies_and_reports(short) -> None:
@@ -52,8 +65,9 @@ def test_env_flies_and_reports(short) -> None:
     done = trunc = False
     info: dict = {}
     while not (done or trunc):
-        s, reward, done, trunc, info = env.step({"al": t("move_stick", "nil"),
-                                                 "el": t("move_stick", "nil")})
+        s, reward, done, trunc, info = env.step(
+            {"al": t("move_stick", "nil"), "el": t("move_stick", "nil")}
+        )
         total += reward["al"]
     assert env.steps > 100 and done
     assert info["goals_passed"] == 1 and not info["crashed"]
@@ -103,16 +117,19 @@ def test_interactive_teacher_with_scripted_stdin(short) -> None:
     # Applicable r-actions: not asked unless `always`.
     assert teacher.advise("al", None, rstate, {3: [t("move_stick", "nil")]}) is None
     answers2 = iter(["up", ""])
-    t2 = rel.InteractiveTeacher(env, input_fn=lambda _p: next(answers2), out=io.StringIO(),
-                                always=True)
+    t2 = rel.InteractiveTeacher(
+        env, input_fn=lambda _p: next(answers2), out=io.StringIO(), always=True
+    )
     assert t2.advise("el", None, rstate, {3: [t("move_stick", "nil")]}) == t("move_stick", "up")
-    assert t2.advise("el", None, rstate, {}) is None          # empty answer: no advice
+    assert t2.advise("el", None, rstate, {}) is None  # empty answer: no advice
 
     def eof(_p: str) -> str:
         raise EOFError
 
-    assert rel.InteractiveTeacher(env, input_fn=eof, out=io.StringIO()).advise(
-        "al", None, rstate, {}) is None
+    assert (
+        rel.InteractiveTeacher(env, input_fn=eof, out=io.StringIO()).advise("al", None, rstate, {})
+        is None
+    )
 
 
 def test_bc_then_policy_pilot_flies(short, prolog) -> None:

@@ -31,27 +31,51 @@ def test_chapter_rstates_on_hand_made_values(domain: Domain) -> None:
     s = state(dist=500, elev=10, orient=-40, roll=3, trend=1.5, bank_err=-7)
     assert domain.rstate("el", s) == (t("distance_goal", "near"), t("elevation_goal", "up"))
     assert domain.rstate("al", s) == (
-        t("distance_goal", "near"), t("orientation_goal", "far_left"),
-        t("plane_rol", "horizontal"), t("plane_rol_trend", "inc"))
+        t("distance_goal", "near"),
+        t("orientation_goal", "far_left"),
+        t("plane_rol", "horizontal"),
+        t("plane_rol_trend", "inc"),
+    )
     assert domain.rstate("al_x", s) == (
-        t("bank_error", "left"), t("distance_goal", "near"),
-        t("orientation_goal", "far_left"), t("plane_rol_trend", "inc"))
+        t("bank_error", "left"),
+        t("distance_goal", "near"),
+        t("orientation_goal", "far_left"),
+        t("plane_rol_trend", "inc"),
+    )
     assert domain.rstate("el_x", state(dist=50, elev=-3, roll=-25, etrend=-0.5)) == (
-        t("distance_goal", "close"), t("elevation_error", "down"),
-        t("elevation_trend", "dec"), t("plane_bank", "banked"))
-    assert domain.features("al") == ["distance_goal", "orientation_goal", "plane_rol",
-                                     "plane_rol_trend"]
+        t("distance_goal", "close"),
+        t("elevation_error", "down"),
+        t("elevation_trend", "dec"),
+        t("plane_bank", "banked"),
+    )
+    assert domain.features("al") == [
+        "distance_goal",
+        "orientation_goal",
+        "plane_rol",
+        "plane_rol_trend",
+    ]
     assert domain.features("el") == ["distance_goal", "elevation_goal"]
 
 
-@pytest.mark.parametrize(("value", "expected"), [
-    (99.9, "close"), (100.0, "near"), (1000.0, "near"), (1000.5, "far"), (0.0, "close")])
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [(99.9, "close"), (100.0, "near"), (1000.0, "near"), (1000.5, "far"), (0.0, "close")],
+)
 def test_distance_band_edges(domain: Domain, value: float, expected: str) -> None:
     assert feature(domain, "el", "distance_goal", state(dist=value)) == expected
 
 
-FIVE = [(35.0, 4), (30.0, 3), (5.5, 3), (5.0, 2), (0.0, 2), (-5.0, 2), (-5.5, 1), (-30.0, 1),
-        (-30.5, 0)]
+FIVE = [
+    (35.0, 4),
+    (30.0, 3),
+    (5.5, 3),
+    (5.0, 2),
+    (0.0, 2),
+    (-5.0, 2),
+    (-5.5, 1),
+    (-30.0, 1),
+    (-30.5, 0),
+]
 
 
 @pytest.mark.parametrize(("value", "index"), FIVE)
@@ -64,25 +88,47 @@ def test_five_band_edges(domain: Domain, value: float, index: int) -> None:
     assert feature(domain, "al", "plane_rol", state(roll=value)) == roll
 
 
-@pytest.mark.parametrize(("value", "expected"), [
-    (16.0, "far_right"), (15.0, "right"), (3.5, "right"), (3.0, "level"), (-3.0, "level"),
-    (-3.5, "left"), (-15.0, "left"), (-15.5, "far_left")])
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [
+        (16.0, "far_right"),
+        (15.0, "right"),
+        (3.5, "right"),
+        (3.0, "level"),
+        (-3.0, "level"),
+        (-3.5, "left"),
+        (-15.0, "left"),
+        (-15.5, "far_left"),
+    ],
+)
 def test_bank_error_band_edges(domain: Domain, value: float, expected: str) -> None:
     assert feature(domain, "al_x", "bank_error", state(bank_err=value)) == expected
 
 
-@pytest.mark.parametrize(("value", "expected"), [
-    (5.5, "far_up"), (5.0, "up"), (1.5, "up"), (1.0, "in_front"), (-1.0, "in_front"),
-    (-1.5, "down"), (-5.0, "down"), (-5.5, "far_down")])
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [
+        (5.5, "far_up"),
+        (5.0, "up"),
+        (1.5, "up"),
+        (1.0, "in_front"),
+        (-1.0, "in_front"),
+        (-1.5, "down"),
+        (-5.0, "down"),
+        (-5.5, "far_down"),
+    ],
+)
 def test_elevation_error_band_edges(domain: Domain, value: float, expected: str) -> None:
     assert feature(domain, "el_x", "elevation_error", state(elev=value)) == expected
     bank = "banked" if abs(value) > 5 else "level"
     assert feature(domain, "el_x", "plane_bank", state(roll=value * 4.0)) == (
-        "banked" if abs(value * 4.0) > 20 else "level") and bank in ("banked", "level")
+        "banked" if abs(value * 4.0) > 20 else "level"
+    ) and bank in ("banked", "level")
 
 
-@pytest.mark.parametrize(("value", "expected"), [
-    (1.5, "inc"), (1.0, "std"), (0.0, "std"), (-1.0, "std"), (-1.5, "dec")])
+@pytest.mark.parametrize(
+    ("value", "expected"), [(1.5, "inc"), (1.0, "std"), (0.0, "std"), (-1.0, "std"), (-1.5, "dec")]
+)
 def test_roll_trend_band_edges(domain: Domain, value: float, expected: str) -> None:
     assert feature(domain, "al", "plane_rol_trend", state(trend=value)) == expected
 
@@ -90,9 +136,14 @@ def test_roll_trend_band_edges(domain: Domain, value: float, expected: str) -> N
 def test_stick_bands_agree_with_python(domain: Domain) -> None:
     xs = [round(-0.3 + 0.0125 * i, 4) for i in range(49)]
     ys = [round(-0.2 + 0.0125 * i, 4) for i in range(65)]
-    res = domain.prolog.query_once(t(",", t("maplist", "stick_x_band", xs, Var("LX")),
-                                     t("maplist", "stick_y_band", ys, Var("LY"))),
-                                   module=domain.module)
+    res = domain.prolog.query_once(
+        t(
+            ",",
+            t("maplist", "stick_x_band", xs, Var("LX")),
+            t("maplist", "stick_y_band", ys, Var("LY")),
+        ),
+        module=domain.module,
+    )
     assert list(res["LX"]) == [rel.stick_x_label(x) for x in xs]
     assert list(res["LY"]) == [rel.stick_y_label(y) for y in ys]
     # The chapter's examples of each band.
@@ -123,8 +174,8 @@ def _frame(step: int, stick: tuple[float, float], **f: float) -> Frame:
 
 def test_bc_from_a_short_trace(domain: Domain) -> None:
     frames = [
-        _frame(0, (0.12, 0.25), orientation_deg=40.0),               # farright / nil
-        _frame(1, (0.12, 0.26), orientation_deg=41.0),               # same r-states: covered
+        _frame(0, (0.12, 0.25), orientation_deg=40.0),  # farright / nil
+        _frame(1, (0.12, 0.26), orientation_deg=41.0),  # same r-states: covered
         _frame(2, (-0.05, 0.15), orientation_deg=-10.0, elevation_deg=8.0),  # left / up
         _frame(3, (0.0, 0.45), distance_ft=50.0, roll_deg=-40.0, elevation_deg=-40.0),
     ]

@@ -22,16 +22,21 @@ def test_shipped_policy_answers_and_flies(policy) -> None:
     assert policy.meta["flights"] == 1500
     state = Term("flight", 5000.0, 3.0, -12.0, 2.0, 0.5, 0.0, 0.0)
     res = policy.domain.prolog.query_once(
-        t(":", "relrl", t("best_action", "flight", "al", state, Var("Id"), Var("As"))))
+        t(":", "relrl", t("best_action", "flight", "al", state, Var("Id"), Var("As")))
+    )
     assert res is not None and isinstance(res["Id"], int)
     out = evaluate(policy, builtin_mission("four_goals"), turbulence=0, trials=1, seed=0)
     assert out["trials"] == 1 and len(out["per_goal"]) == 4
 
 
 # Every shipped policy folder (the chapter's and the extended ones) loads and flies.
-SHIPPED = {"exp1": ("al", "el"), "exp1_extended": ("al_x", "el_x"),
-           "exp1_extended_bc": ("al_x", "el_x"), "exp1_compact": ("al_c", "el_c"),
-           "exp1_compact_bc": ("al_c", "el_c")}
+SHIPPED = {
+    "exp1": ("al", "el"),
+    "exp1_extended": ("al_x", "el_x"),
+    "exp1_extended_bc": ("al_x", "el_x"),
+    "exp1_compact": ("al_c", "el_c"),
+    "exp1_compact_bc": ("al_c", "el_c"),
+}
 
 
 @pytest.mark.parametrize("name", sorted(SHIPPED))
