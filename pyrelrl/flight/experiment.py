@@ -34,13 +34,13 @@ from __future__ import annotations
 
 import json
 import time
-import tomllib
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from pyrelrl.config import read_toml
 from pyrelrl.errors import ConfigError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
@@ -316,13 +316,7 @@ def parse_experiment(data: Mapping[str, Any], path: str | Path = "<experiment>")
 def load_experiment(path: str | Path) -> Experiment:
     """Read and validate an experiment TOML file."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise ConfigError(f"cannot read experiment config: {exc.strerror}", path) from exc
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"invalid TOML: {exc}", path) from exc
-    return parse_experiment(data, path)
+    return parse_experiment(read_toml(path, "experiment config"), path)
 
 
 # -- running ------------------------------------------------------------------------------------

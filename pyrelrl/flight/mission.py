@@ -20,12 +20,12 @@ and the key, so that a typo never silently changes a mission.
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from pyrelrl.config import read_toml
 from pyrelrl.errors import ConfigError
 from pyrelrl.paths import domain_dir
 
@@ -150,15 +150,7 @@ def parse_mission(data: Mapping[str, Any], path: str | Path = "<mission>") -> Mi
 def load_mission(path: str | Path) -> Mission:
     """Read and validate a mission TOML file; every problem is a ConfigError naming the file."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"cannot read mission: {exc.strerror}", path) from exc
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"invalid TOML: {exc}", path) from exc
-    return parse_mission(data, path)
+    return parse_mission(read_toml(path, "mission"), path)
 
 
 def builtin_mission(name: str) -> Mission:
