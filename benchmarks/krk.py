@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from pyrelrl.fileio import atomic_write_text
+from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.krk.learning import (
     FlatQ,
     TrainConfig,
@@ -99,7 +99,7 @@ def plot(
     ax.set_ylim(0, 1.02)
     ax.legend(loc="center right")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    atomic_savefig(fig, path, dpi=110)
 
 
 def main() -> None:

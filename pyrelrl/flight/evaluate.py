@@ -12,6 +12,7 @@ import numpy as np
 
 from pyrelrl.engine import Prolog
 from pyrelrl.errors import ConfigError
+from pyrelrl.fileio import atomic_savefig
 from pyrelrl.flight.fly import FlightResult, fly_mission
 from pyrelrl.flight.mission import Mission
 from pyrelrl.flight.relational import PolicyPilot, rule_set, rules_path
@@ -284,7 +285,7 @@ def plot_flights(
     )
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
+    atomic_savefig(fig, path, dpi=90)
     plt.close(fig)
     return {
         "png": str(path),

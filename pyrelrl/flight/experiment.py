@@ -42,7 +42,7 @@ from typing import Any
 
 from pyrelrl.config import read_toml
 from pyrelrl.errors import ConfigError
-from pyrelrl.fileio import atomic_write_text
+from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
 from pyrelrl.flight.relational import (
@@ -580,6 +580,6 @@ def plot_curves(curves: dict[str, Any], path: Path, title: str) -> bool:
     fig.suptitle(title)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
+    atomic_savefig(fig, path, dpi=90)
     plt.close(fig)
     return True
