@@ -88,12 +88,20 @@ applicable(M, K, S, Applicable) :-
     applicable_in(M, K, S, RS, Applicable).
 
 applicable_in(M, K, S, RS, Applicable) :-
-    compiled(M, K),
-    term_hash(RS, H),
-    move_table(M, K, S, RS, H, Moves),
+    lookup(M, K, S, RS, H, Moves),
     findall(Id-A, solution(M, K, S, RS, H, Moves, Id, A), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Applicable).
+
+%   lookup(+M, +K, +S, +RS, -Hash, -Moves) is det.
+%
+%   What solution/8 needs for State: the index of Kind up to date, the hash of the r-state
+%   and, when an indexed postcondition r-action needs it, the table of moves.
+
+lookup(M, K, S, RS, H, Moves) :-
+    compiled(M, K),
+    term_hash(RS, H),
+    move_table(M, K, S, RS, H, Moves).
 
 %   solution(+M, +K, +S, +RS, +Hash, +Moves, -Id, ?A) is nondet.
 %
@@ -331,9 +339,7 @@ interned(N, T) :-
 
 covering_r_action(M, K, S, A, Id) :-
     rstate(M, K, S, RS),
-    compiled(M, K),
-    term_hash(RS, H),
-    move_table(M, K, S, RS, H, Moves),
+    lookup(M, K, S, RS, H, Moves),
     aggregate_all(min(I), solution_for(M, K, S, RS, H, Moves, A, I), Id),
     integer(Id).
 
