@@ -31,4 +31,4 @@ class TraceError(InputError):
 
 
 class CheckpointError(InputError):
-    """A checkpoint is missing, truncated or fails its checksum."""
+    """A checkpoint is missing, truncated, fails its checksum or belongs to another run."""

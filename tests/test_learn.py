@@ -197,6 +197,30 @@ def test_resume_from_checkpoint_equals_uninterrupted_run(prolog, tmp_path):
     assert resumed.history == whole.history
 
 
+def test_resume_refuses_another_runs_checkpoint(prolog, tmp_path):
+    def run(seed, kind="nav", resume=False):
+        d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
+        train(
+            GridEnv(),
+            d,
+            {kind: RQLearning()},
+            episodes=4,
+            seed=seed,
+            checkpoint_dir=tmp_path,
+            checkpoint_every=2,
+            resume=resume,
+            progress=False,
+        )
+
+    run(seed=1)
+    before = sorted(p.read_bytes() for p in tmp_path.iterdir() if p.is_file())
+    with pytest.raises(CheckpointError, match="seed 1, not 2; resume with the same seed"):
+        run(seed=2, resume=True)
+    with pytest.raises(CheckpointError, match=r"kinds \['nav'\], this run learns \['other'\]"):
+        run(seed=1, kind="other", resume=True)
+    assert sorted(p.read_bytes() for p in tmp_path.iterdir() if p.is_file()) == before
+
+
 def test_corrupt_checkpoint_falls_back_to_the_previous_one(tmp_path, capsys):
     save_checkpoint(tmp_path, {"episode": 1})
     save_checkpoint(tmp_path, {"episode": 2})

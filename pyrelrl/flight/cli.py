@@ -1,4 +1,4 @@
-"""``pyrelrl flight ...``: record traces, train experiments, evaluate, Tables 1-2, plots, teach.
+"""``pyrelrl flight ...``: record, train, evaluate, Tables 1-2, plots, compare runs, teach.
 
 Also runnable on its own: ``python -m pyrelrl.flight.cli eval ...``.
 """
@@ -17,6 +17,8 @@ from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
 from pyrelrl.flight.relational import RULE_SETS
+
+WORKERS_HELP = "fly the trials in N processes (same numbers as serial; default 1)"
 
 
 def _mission(ref: str | None, default: str) -> Mission:
@@ -130,6 +132,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         trials=args.trials,
         seed=args.seed,
         progress=not args.quiet,
+        workers=args.workers,
     )
     _write_json(args.json, result)
     print(
@@ -146,7 +149,14 @@ def cmd_tables(args: argparse.Namespace) -> int:
 
     policy = _policy(args.policy)
     missions = (_mission(args.mission, "eight_goals"), _mission(args.new_mission, "four_goals"))
-    result = tables(policy, missions, trials=args.trials, seed=args.seed, progress=not args.quiet)
+    result = tables(
+        policy,
+        missions,
+        trials=args.trials,
+        seed=args.seed,
+        progress=not args.quiet,
+        workers=args.workers,
+    )
     text = format_tables(result)
     print(text)
     if args.json:
@@ -165,6 +175,19 @@ def cmd_plot(args: argparse.Namespace) -> int:
         policy, mission, args.out, turbulence=args.turbulence, seed=args.seed, pilot=args.pilot
     )
     print(f"wrote {info['png']}")
+    return 0
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    """Figures 4 and 5: several training runs side by side."""
+    from pyrelrl.flight.compare import compare, summary_table
+
+    result = compare(args.runs, args.out)
+    print(summary_table(result["runs"]))
+    print(
+        f"wrote {Path(args.out).with_suffix('.json')} and .md"
+        + (" and .png" if result["png"] else "")
+    )
     return 0
 
 
@@ -219,6 +242,7 @@ def register(subparsers: Any) -> None:
     e.add_argument("--turbulence", type=_turbulence, default=10)
     e.add_argument("--trials", type=_positive, default=100)
     e.add_argument("--json", metavar="OUT", help="write the JSON here (default: stdout)")
+    e.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
     e.set_defaults(func=cmd_eval)
 
     tb = sub.add_parser("tables", help="the chapter's Tables 1 and 2 beside ours")
@@ -228,6 +252,7 @@ def register(subparsers: Any) -> None:
     tb.add_argument("--trials", type=_positive, default=100)
     tb.add_argument("--json", metavar="OUT")
     tb.add_argument("--text", metavar="OUT")
+    tb.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
     tb.set_defaults(func=cmd_tables)
 
     pl = sub.add_parser("plot", help="expert trace vs learned policy (Figures 3 and 6)")
@@ -237,6 +262,11 @@ def register(subparsers: Any) -> None:
     pl.add_argument("--pilot", default="pid", choices=PILOT_NAMES)
     pl.add_argument("--out", required=True, metavar="PNG")
     pl.set_defaults(func=cmd_plot)
+
+    c = sub.add_parser("compare", help="learning curves of several runs (Figures 4 and 5)")
+    c.add_argument("runs", nargs="+", metavar="DIR", help="folders written by `flight train`")
+    c.add_argument("--out", required=True, metavar="PREFIX", help="writes PREFIX.json/.md/.png")
+    c.set_defaults(func=cmd_compare)
 
     te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
     flying(te)

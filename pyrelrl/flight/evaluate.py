@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import json
+import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -12,9 +13,10 @@ import numpy as np
 
 from pyrelrl.engine import Prolog
 from pyrelrl.errors import ConfigError
+from pyrelrl.experiments.sweep import run_sweep
 from pyrelrl.fileio import atomic_savefig
 from pyrelrl.flight.fly import FlightResult, fly_mission
-from pyrelrl.flight.mission import Mission
+from pyrelrl.flight.mission import Mission, parse_mission
 from pyrelrl.flight.relational import PolicyPilot, rule_set, rules_path
 from pyrelrl.flight.sim import FlightSim
 from pyrelrl.flight.traces import record_flight
@@ -92,6 +94,57 @@ def fly_policy(
     return result, pilot.no_action
 
 
+def _outcome(res: FlightResult, no_action: int) -> dict[str, Any]:
+    """What :func:`evaluate` keeps of one flight (JSON-able, so workers can return it)."""
+    goals = [[g.index, g.within_100, g.within_200, g.miss_ft] for g in res.goals]
+    return {"crashed": res.crashed, "no_action": no_action, "steps": res.steps, "goals": goals}
+
+
+def mission_data(mission: Mission) -> dict[str, Any]:
+    """The mission as the TOML tables :func:`parse_mission` reads (to hand it to a worker)."""
+    return {
+        "name": mission.name,
+        "window_ft": mission.window_ft,
+        "start": asdict(mission.start),
+        "waypoint": [asdict(w) for w in mission.waypoints],
+    }
+
+
+def fly_trials(job: dict[str, Any]) -> list[dict[str, Any]]:
+    """Sweep worker: load the policy and fly the trials ``job["trials"]`` of one evaluation."""
+    policy = load_policy(job["policy"])
+    mission = parse_mission(job["mission"], job.get("mission_file") or "<mission>")
+    sim = FlightSim(policy.aircraft)
+    return [
+        _outcome(*fly_policy(policy, mission, job["turbulence"], trial_seed(job["seed"], i), sim))
+        for i in job["trials"]
+    ]
+
+
+def _parallel_outcomes(
+    policy: Policy, mission: Mission, turbulence: int, trials: int, seed: int, workers: int
+) -> list[dict[str, Any]]:
+    chunks = [list(range(trials))[k :: workers * 4] for k in range(min(trials, workers * 4))]
+    jobs = [
+        {
+            "id": f"chunk{k}",
+            "policy": str(policy.folder),
+            "mission": mission_data(mission),
+            "mission_file": str(mission.path) if mission.path else None,
+            "turbulence": turbulence,
+            "seed": seed,
+            "trials": chunk,
+        }
+        for k, chunk in enumerate(chunks)
+    ]
+    with tempfile.TemporaryDirectory(prefix="pyrelrl-eval-") as tmp:
+        done = run_sweep(f"{__name__}:fly_trials", jobs, tmp, workers=workers, progress=False)
+    by_trial: dict[int, dict[str, Any]] = {}
+    for job in jobs:
+        by_trial.update(zip(job["trials"], done[job["id"]], strict=True))
+    return [by_trial[i] for i in range(trials)]
+
+
 def evaluate(
     policy: Policy,
     mission: Mission,
@@ -100,27 +153,36 @@ def evaluate(
     trials: int,
     seed: int = 0,
     progress: bool = False,
+    workers: int = 1,
 ) -> dict[str, Any]:
-    """Fly ``trials`` times; percentages over goals and trials (unreached goals are misses)."""
+    """Fly ``trials`` times; percentages over goals and trials (unreached goals are misses).
+
+    With ``workers`` > 1 the trials run in that many processes (each with its own Prolog);
+    every trial keeps its own turbulence seed, so the numbers equal the serial run's.
+    """
     n = len(mission.waypoints)
     w100 = np.zeros(n)
     w200 = np.zeros(n)
     miss: list[list[float]] = [[] for _ in range(n)]
-    crashes = no_action = steps = 0
-    sim = FlightSim(policy.aircraft)
-    bar = Progress(trials, f"eval {mission.name} T{turbulence}", enabled=progress)
     t0 = time.monotonic()
-    for i in range(trials):
-        res, na = fly_policy(policy, mission, turbulence, trial_seed(seed, i), sim)
-        crashes += res.crashed
-        no_action += na
-        steps += res.steps
-        for g in res.goals:
-            w100[g.index] += g.within_100
-            w200[g.index] += g.within_200
-            miss[g.index].append(g.miss_ft)
-        bar.update(1, w100=float(w100.sum() / (n * (i + 1))))
-    bar.close()
+    if workers > 1 and trials > 1:
+        outcomes = _parallel_outcomes(policy, mission, turbulence, trials, seed, workers)
+    else:
+        sim = FlightSim(policy.aircraft)
+        bar = Progress(trials, f"eval {mission.name} T{turbulence}", enabled=progress)
+        outcomes = []
+        for i in range(trials):
+            outcomes.append(
+                _outcome(*fly_policy(policy, mission, turbulence, trial_seed(seed, i), sim))
+            )
+            done = sum(g[1] for o in outcomes for g in o["goals"])
+            bar.update(1, w100=float(done / (n * (i + 1))))
+        bar.close()
+    for o in outcomes:
+        for index, within_100, within_200, miss_ft in o["goals"]:
+            w100[index] += within_100
+            w200[index] += within_200
+            miss[index].append(miss_ft)
     t = max(1, trials)
     return {
         "mission": mission.name,
@@ -140,9 +202,9 @@ def evaluate(
             }
             for i in range(n)
         ],
-        "crashes": crashes,
-        "no_action_steps": no_action,
-        "steps": steps,
+        "crashes": sum(bool(o["crashed"]) for o in outcomes),
+        "no_action_steps": sum(int(o["no_action"]) for o in outcomes),
+        "steps": sum(int(o["steps"]) for o in outcomes),
         "seconds": round(time.monotonic() - t0, 1),
     }
 
@@ -159,6 +221,7 @@ def tables(
     trials: int = 100,
     seed: int = 0,
     progress: bool = False,
+    workers: int = 1,
 ) -> dict[str, Any]:
     """Tables 1 and 2 (all turbulence levels) with the chapter's figures beside ours."""
     out: dict[str, Any] = {"trials": trials, "seed": seed, "policy": str(policy.folder)}
@@ -169,7 +232,13 @@ def tables(
         levels = {}
         for level in TURBULENCE_LEVELS:
             r = evaluate(
-                policy, mission, turbulence=level, trials=trials, seed=seed, progress=progress
+                policy,
+                mission,
+                turbulence=level,
+                trials=trials,
+                seed=seed,
+                progress=progress,
+                workers=workers,
             )
             ch = chapter[level] if len(chapter[level]) == len(mission.waypoints) else None
             r["chapter_per_goal"] = ch

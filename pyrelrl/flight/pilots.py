@@ -132,23 +132,46 @@ _X_STEPS = (-0.15, -0.05, -0.01, 0.05, 0.15)
 _Y_STEPS = (0.45, 0.35, 0.25, 0.15, 0.05)  # fardown .. farup
 DISCRETE_LEVEL_NEAR_FT = 600.0
 DISCRETE_PATH_CLIP_DEG = 12.0
+DISCRETE_PATH_GAIN = 2.0  # commanded path = this x the line of sight: converges before the goal
 DISCRETE_MAX_BANK_DEG = 40.0  # the farup stick value cannot hold the path at 45 deg of bank
+DISCRETE_ARC_FACTOR = 2.0  # bank for an arc of half the radius that would just reach the goal
+_G_FTPS2 = 32.174
+_FT_PER_S_PER_KT = 1.68781
+
+
+def arc_bank(f: Mapping[str, float]) -> float:
+    """Bank (deg, unsigned) of a level turn along the circular arc from the aircraft, tangent to
+    its heading, through the goal (radius = distance / (2 sin |heading error|)); a goal behind
+    the wing line counts as 90 degrees off."""
+    off = math.radians(min(abs(f["orientation_deg"]), 90.0))
+    v = f["airspeed_kt"] * _FT_PER_S_PER_KT
+    return math.degrees(math.atan(v * v * 2.0 * math.sin(off) / (_G_FTPS2 * f["distance_ft"])))
 
 
 def discrete_bank_command(f: Mapping[str, float]) -> float:
-    """Commanded bank of the discrete pilot and the compact rule set: the heading-error law
-    limited to +-DISCRETE_MAX_BANK_DEG, 0 within DISCRETE_LEVEL_NEAR_FT of the goal."""
+    """Commanded bank of the discrete pilot and the compact rule set: the least of the
+    heading-error law, DISCRETE_ARC_FACTOR x :func:`arc_bank` and DISCRETE_MAX_BANK_DEG, 0 within
+    DISCRETE_LEVEL_NEAR_FT of the goal.
+
+    The arc term is why: every degree of bank beyond what the turn needs costs height that the
+    five executed elevator values cannot win back at the speed left after a climb (with the
+    heading-error law alone the 4-goal mission's 45-degree turn at 9,700 ft flew at 38 degrees
+    of bank and arrived 100-190 ft low).
+    """
     if f["distance_ft"] < DISCRETE_LEVEL_NEAR_FT:
         return 0.0
-    lim = DISCRETE_MAX_BANK_DEG
-    return max(-lim, min(lim, commanded_bank(f["orientation_deg"])))
+    heading_law = commanded_bank(f["orientation_deg"])
+    bank = min(abs(heading_law), DISCRETE_ARC_FACTOR * arc_bank(f), DISCRETE_MAX_BANK_DEG)
+    return math.copysign(bank, heading_law)
 
 
 def discrete_path_error(f: Mapping[str, float]) -> float:
-    """Commanded flight path (line of sight to the goal within +-DISCRETE_PATH_CLIP_DEG, the
-    PID pilot's law) minus the flight path (deg, positive = climb more)."""
+    """Commanded flight path (DISCRETE_PATH_GAIN x the line of sight to the goal, within
+    +-DISCRETE_PATH_CLIP_DEG) minus the flight path (deg, positive = climb more). With gain 1
+    (pure pursuit) the height error only vanishes at the goal, so the 0.5-degree dead band of
+    the elevator bands left the aircraft up to 85 ft low at the window."""
     clip = DISCRETE_PATH_CLIP_DEG
-    return max(-clip, min(clip, f["los_elevation_deg"])) - f["flight_path_deg"]
+    return max(-clip, min(clip, DISCRETE_PATH_GAIN * f["los_elevation_deg"])) - f["flight_path_deg"]
 
 
 def _band(v: float, inner: float, outer: float) -> int:
@@ -166,10 +189,11 @@ class DiscretePilot:
     """A scripted expert that flies with the chapter's five stick values per axis only.
 
     Not the chapter's (an extension for the compact rule set): ailerons are the PID roll loop
-    quantised to the nearest stick band, with the commanded bank limited to 40 deg (at 45 deg
-    even the farup stick value cannot hold the path) and 0 within 600 ft of the goal (wings
-    level through the window); the elevator is a bang-bang PD law on the flight-path
-    error against the PID's commanded path (line of sight clipped to +-12 deg): one stick step
+    quantised to the nearest stick band, with the commanded bank of
+    :func:`discrete_bank_command` (no more bank than the turn to the goal needs, at most 40 deg,
+    0 within 600 ft of the goal: wings level through the window); the elevator is a bang-bang
+    PD law on the flight-path error of :func:`discrete_path_error` (twice the line of sight,
+    clipped to +-12 deg): one stick step
     up per band of error (0.5 / 3 deg), one per band of its trend (0.1 deg per step) and one
     each for a bank beyond 15 and beyond 35 deg. Holding the path then means alternating two
     neighbouring stick values, which a discrete relational policy can copy (the smooth PID's

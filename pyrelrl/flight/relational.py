@@ -118,8 +118,8 @@ def path_error(f: Mapping[str, float]) -> float:
 
 
 def compact_bank_error(f: Mapping[str, float]) -> float:
-    """Compact rule set, BankErr slot: bank minus the discrete pilot's commanded bank (the
-    heading-error law within +-40 deg, 0 within 600 ft of the goal)."""
+    """Compact rule set, BankErr slot: bank minus the discrete pilot's commanded bank
+    (:func:`pyrelrl.flight.pilots.discrete_bank_command`)."""
     return f["roll_deg"] - discrete_bank_command(f)
 
 

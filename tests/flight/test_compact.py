@@ -11,7 +11,13 @@ from pyrelrl.flight import relational as rel
 from pyrelrl.flight.experiment import experiments_dir, load_experiment
 from pyrelrl.flight.fly import fly_mission
 from pyrelrl.flight.mission import Mission
-from pyrelrl.flight.pilots import DiscretePilot, discrete_bank_command, make_pilot
+from pyrelrl.flight.pilots import (
+    DiscretePilot,
+    arc_bank,
+    discrete_bank_command,
+    discrete_path_error,
+    make_pilot,
+)
 from pyrelrl.flight.sim import FlightSim
 from pyrelrl.learn import Domain
 
@@ -36,6 +42,7 @@ def feats(**kw: float) -> dict[str, float]:
         "los_elevation_deg": 0.0,
         "flight_path_deg": 0.0,
         "roll_rate_dps": 0.0,
+        "airspeed_kt": 180.0,
         "goal_index": 0.0,
     }
     f.update(kw)
@@ -99,9 +106,30 @@ def test_compact_state_slots_and_shaping() -> None:
     assert discrete_bank_command(near) == 0.0 and rel.compact_bank_error(near) == 10.0
     r = rel.Rewards(shaping=2.0)
     assert r.shaped("el_c", f) == pytest.approx(-2.0)
-    assert r.shaped("el_c", feats(los_elevation_deg=2.5)) == pytest.approx(-2 * math.sqrt(0.25))
+    assert r.shaped("el_c", feats(los_elevation_deg=2.5)) == pytest.approx(-2 * math.sqrt(0.5))
     assert r.shaped("al_c", f) == pytest.approx(-2.0)
     assert r.shaped("el_x", f) == pytest.approx(-2.0) and rel.Rewards().shaped("el_c", f) == 0
+
+
+def test_discrete_bank_is_no_more_than_the_turn_needs() -> None:
+    # 134 kt, 45 degrees off at 9,700 ft (the 4-goal mission after its climb): the arc through
+    # the goal needs 13 degrees of bank; the heading-error law alone would ask for 45.
+    far = feats(distance_ft=9700.0, orientation_deg=45.0, airspeed_kt=134.0)
+    assert arc_bank(far) == pytest.approx(13.05, abs=0.05)
+    assert discrete_bank_command(far) == pytest.approx(2 * arc_bank(far))
+    assert discrete_bank_command({**far, "orientation_deg": -45.0}) < 0
+    assert discrete_bank_command({**far, "airspeed_kt": 180.0}) == 40.0  # faster: wider arc
+    # Close and far off: the 40-degree limit; a small error: the heading-error law (2 x 3 deg).
+    assert discrete_bank_command(feats(distance_ft=2000.0, orientation_deg=-80.0)) == -40.0
+    assert discrete_bank_command(feats(distance_ft=2000.0, orientation_deg=3.0)) == 6.0
+    # A goal behind the wing line turns as hard as one 90 degrees off.
+    behind = feats(distance_ft=3000.0, orientation_deg=170.0)
+    assert arc_bank(behind) == arc_bank(feats(distance_ft=3000.0, orientation_deg=90.0))
+
+
+def test_discrete_path_command_leads_the_line_of_sight() -> None:
+    assert discrete_path_error(feats(los_elevation_deg=1.0, flight_path_deg=0.5)) == 1.5
+    assert discrete_path_error(feats(los_elevation_deg=-9.0, flight_path_deg=1.0)) == -13.0
 
 
 def test_discrete_pilot_uses_the_executed_stick_values(four_goals: Mission) -> None:

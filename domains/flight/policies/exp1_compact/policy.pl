@@ -4,136 +4,137 @@
 :- dynamic flight:q/3, flight:best_r_action/2.
 :- multifile flight:q/3, flight:best_r_action/2.
 
-flight:q([bank_error(far_left), plane_rol_trend(dec)], 27, -22.247802301067434).
-flight:q([bank_error(far_left), plane_rol_trend(inc)], 6, -17.754448444022454).
-flight:q([bank_error(far_left), plane_rol_trend(inc)], 7, -17.376578697196766).
-flight:q([bank_error(far_left), plane_rol_trend(std)], 5, -21.441013216225603).
-flight:q([bank_error(far_right), plane_rol_trend(dec)], 16, -16.069797637055323).
-flight:q([bank_error(far_right), plane_rol_trend(dec)], 17, -16.808429400733505).
-flight:q([bank_error(far_right), plane_rol_trend(dec)], 24, -17.18198650370686).
-flight:q([bank_error(far_right), plane_rol_trend(inc)], 28, -20.460169855366036).
-flight:q([bank_error(far_right), plane_rol_trend(std)], 15, -19.732769918650412).
-flight:q([bank_error(left), plane_rol_trend(dec)], 25, -10.625456534815637).
-flight:q([bank_error(left), plane_rol_trend(inc)], 8, -11.288432011165744).
-flight:q([bank_error(left), plane_rol_trend(inc)], 9, -11.576242405733625).
-flight:q([bank_error(left), plane_rol_trend(std)], 11, -11.742240222753937).
-flight:q([bank_error(left), plane_rol_trend(std)], 13, -11.606361359756683).
-flight:q([bank_error(level), plane_rol_trend(dec)], 18, -11.289267046682175).
-flight:q([bank_error(level), plane_rol_trend(dec)], 19, -11.169914834758007).
-flight:q([bank_error(level), plane_rol_trend(inc)], 10, -11.313659326185139).
-flight:q([bank_error(level), plane_rol_trend(inc)], 12, -11.31045231527298).
-flight:q([bank_error(level), plane_rol_trend(std)], 1, -8.143832775752148).
-flight:q([bank_error(level), plane_rol_trend(std)], 2, -9.922282682527133).
-flight:q([bank_error(level), plane_rol_trend(std)], 20, -11.303571635940086).
-flight:q([bank_error(right), plane_rol_trend(dec)], 14, -10.930252532089487).
-flight:q([bank_error(right), plane_rol_trend(dec)], 21, -11.226109421179236).
-flight:q([bank_error(right), plane_rol_trend(dec)], 23, -11.276057057066938).
-flight:q([bank_error(right), plane_rol_trend(inc)], 26, -11.458633343284214).
-flight:q([bank_error(right), plane_rol_trend(std)], 3, -11.207140081282345).
-flight:q([bank_error(right), plane_rol_trend(std)], 4, -11.227093319937223).
-flight:q([bank_error(right), plane_rol_trend(std)], 22, -11.278411526275544).
-flight:best_r_action([bank_error(far_left), plane_rol_trend(dec)], 27).
-flight:best_r_action([bank_error(far_left), plane_rol_trend(inc)], 7).
-flight:best_r_action([bank_error(far_left), plane_rol_trend(std)], 5).
-flight:best_r_action([bank_error(far_right), plane_rol_trend(dec)], 16).
+flight:q([bank_error(far_left), plane_rol_trend(dec)], 29, -21.71326517505344).
+flight:q([bank_error(far_left), plane_rol_trend(inc)], 7, -16.938027049740725).
+flight:q([bank_error(far_left), plane_rol_trend(inc)], 8, -16.638910606584552).
+flight:q([bank_error(far_left), plane_rol_trend(std)], 6, -19.919552707744785).
+flight:q([bank_error(far_right), plane_rol_trend(dec)], 18, -16.252677784380552).
+flight:q([bank_error(far_right), plane_rol_trend(dec)], 19, -17.027499068053466).
+flight:q([bank_error(far_right), plane_rol_trend(dec)], 22, -17.105768344708782).
+flight:q([bank_error(far_right), plane_rol_trend(inc)], 28, -19.539738342632713).
+flight:q([bank_error(far_right), plane_rol_trend(std)], 17, -18.83108096041499).
+flight:q([bank_error(left), plane_rol_trend(dec)], 26, -11.289291162177996).
+flight:q([bank_error(left), plane_rol_trend(inc)], 9, -11.175045341517123).
+flight:q([bank_error(left), plane_rol_trend(inc)], 15, -11.419368386685443).
+flight:q([bank_error(left), plane_rol_trend(std)], 11, -11.3726116057478).
+flight:q([bank_error(left), plane_rol_trend(std)], 14, -11.19264247350153).
+flight:q([bank_error(left), plane_rol_trend(std)], 16, -11.5670105040733).
+flight:q([bank_error(level), plane_rol_trend(dec)], 5, -11.292000022825757).
+flight:q([bank_error(level), plane_rol_trend(dec)], 20, -11.082633058610881).
+flight:q([bank_error(level), plane_rol_trend(inc)], 10, -11.08965150358628).
+flight:q([bank_error(level), plane_rol_trend(inc)], 25, -11.113779817421495).
+flight:q([bank_error(level), plane_rol_trend(std)], 1, -11.212561324588949).
+flight:q([bank_error(level), plane_rol_trend(std)], 2, -9.19044787205015).
+flight:q([bank_error(level), plane_rol_trend(std)], 21, -8.095056855793924).
+flight:q([bank_error(right), plane_rol_trend(dec)], 4, -11.307691614903266).
+flight:q([bank_error(right), plane_rol_trend(dec)], 13, -11.07570208557141).
+flight:q([bank_error(right), plane_rol_trend(dec)], 24, -11.292528704675686).
+flight:q([bank_error(right), plane_rol_trend(inc)], 27, -11.245418133916692).
+flight:q([bank_error(right), plane_rol_trend(std)], 3, -11.260729134755154).
+flight:q([bank_error(right), plane_rol_trend(std)], 12, -11.145416888932523).
+flight:q([bank_error(right), plane_rol_trend(std)], 23, -11.295668702131438).
+flight:best_r_action([bank_error(far_left), plane_rol_trend(dec)], 29).
+flight:best_r_action([bank_error(far_left), plane_rol_trend(inc)], 8).
+flight:best_r_action([bank_error(far_left), plane_rol_trend(std)], 6).
+flight:best_r_action([bank_error(far_right), plane_rol_trend(dec)], 18).
 flight:best_r_action([bank_error(far_right), plane_rol_trend(inc)], 28).
-flight:best_r_action([bank_error(far_right), plane_rol_trend(std)], 15).
-flight:best_r_action([bank_error(left), plane_rol_trend(dec)], 25).
-flight:best_r_action([bank_error(left), plane_rol_trend(inc)], 8).
-flight:best_r_action([bank_error(left), plane_rol_trend(std)], 13).
-flight:best_r_action([bank_error(level), plane_rol_trend(dec)], 19).
-flight:best_r_action([bank_error(level), plane_rol_trend(inc)], 12).
-flight:best_r_action([bank_error(level), plane_rol_trend(std)], 1).
-flight:best_r_action([bank_error(right), plane_rol_trend(dec)], 14).
-flight:best_r_action([bank_error(right), plane_rol_trend(inc)], 26).
-flight:best_r_action([bank_error(right), plane_rol_trend(std)], 3).
-flight:q([bank_level(banked), elevation_trend(dec), path_error(down)], 35, -14.585741435467725).
-flight:q([bank_level(banked), elevation_trend(dec), path_error(far_down)], 44, -26.618935663610486).
-flight:q([bank_level(banked), elevation_trend(dec), path_error(far_up)], 36, -21.684729726700088).
-flight:q([bank_level(banked), elevation_trend(dec), path_error(in_front)], 10, -14.113542146337402).
-flight:q([bank_level(banked), elevation_trend(dec), path_error(up)], 20, -16.457288787629285).
-flight:q([bank_level(banked), elevation_trend(inc), path_error(down)], 27, -15.716550175322208).
-flight:q([bank_level(banked), elevation_trend(inc), path_error(far_down)], 26, -17.843101242154066).
-flight:q([bank_level(banked), elevation_trend(inc), path_error(far_up)], 42, -20.900928252103217).
-flight:q([bank_level(banked), elevation_trend(inc), path_error(in_front)], 12, -14.29121974913008).
-flight:q([bank_level(banked), elevation_trend(inc), path_error(up)], 13, -16.13457098236291).
-flight:q([bank_level(banked), elevation_trend(std), path_error(down)], 28, -15.185670603452042).
-flight:q([bank_level(banked), elevation_trend(std), path_error(far_down)], 30, -18.392468582891006).
-flight:q([bank_level(banked), elevation_trend(std), path_error(far_up)], 41, -21.37384247141743).
-flight:q([bank_level(banked), elevation_trend(std), path_error(in_front)], 11, -13.962915335751754).
-flight:q([bank_level(banked), elevation_trend(std), path_error(up)], 19, -16.431014429324243).
-flight:q([bank_level(level), elevation_trend(dec), path_error(down)], 7, -13.288046241235987).
-flight:q([bank_level(level), elevation_trend(dec), path_error(far_down)], 29, -17.640348981929357).
-flight:q([bank_level(level), elevation_trend(dec), path_error(far_up)], 23, -18.926635206278455).
-flight:q([bank_level(level), elevation_trend(dec), path_error(in_front)], 4, -13.6407804401566).
-flight:q([bank_level(level), elevation_trend(dec), path_error(up)], 2, -17.405442592587814).
-flight:q([bank_level(level), elevation_trend(inc), path_error(down)], 9, -12.621530855573118).
-flight:q([bank_level(level), elevation_trend(inc), path_error(far_down)], 25, -19.59919973724594).
-flight:q([bank_level(level), elevation_trend(inc), path_error(far_up)], 21, -17.857777542130332).
-flight:q([bank_level(level), elevation_trend(inc), path_error(in_front)], 5, -12.489050122413973).
-flight:q([bank_level(level), elevation_trend(inc), path_error(up)], 3, -16.97681138487447).
-flight:q([bank_level(level), elevation_trend(std), path_error(down)], 8, -13.153547953443447).
-flight:q([bank_level(level), elevation_trend(std), path_error(far_down)], 24, -20.58683497982485).
-flight:q([bank_level(level), elevation_trend(std), path_error(far_up)], 22, -17.125254561802187).
-flight:q([bank_level(level), elevation_trend(std), path_error(in_front)], 6, -13.647734111045748).
-flight:q([bank_level(level), elevation_trend(std), path_error(up)], 1, -17.798937612090487).
-flight:q([bank_level(steep), elevation_trend(dec), path_error(down)], 33, -14.780936011088695).
-flight:q([bank_level(steep), elevation_trend(dec), path_error(far_down)], 45, -24.39992281057157).
-flight:q([bank_level(steep), elevation_trend(dec), path_error(far_up)], 37, -22.607542472190747).
-flight:q([bank_level(steep), elevation_trend(dec), path_error(in_front)], 17, -13.912051780828387).
-flight:q([bank_level(steep), elevation_trend(dec), path_error(up)], 16, -16.814305674369177).
-flight:q([bank_level(steep), elevation_trend(inc), path_error(down)], 31, -14.786716853727734).
-flight:q([bank_level(steep), elevation_trend(inc), path_error(far_down)], 39, -17.615169757993403).
-flight:q([bank_level(steep), elevation_trend(inc), path_error(far_up)], 40, -23.5593604763537).
-flight:q([bank_level(steep), elevation_trend(inc), path_error(in_front)], 34, -13.874310525989259).
-flight:q([bank_level(steep), elevation_trend(inc), path_error(up)], 15, -17.010848441789875).
-flight:q([bank_level(steep), elevation_trend(std), path_error(down)], 32, -14.878061793741884).
-flight:q([bank_level(steep), elevation_trend(std), path_error(far_down)], 43, -17.82095144495563).
-flight:q([bank_level(steep), elevation_trend(std), path_error(far_up)], 38, -22.988962068047925).
-flight:q([bank_level(steep), elevation_trend(std), path_error(in_front)], 18, -13.784054706072673).
-flight:q([bank_level(steep), elevation_trend(std), path_error(up)], 14, -17.02360631891476).
-flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(down)], 35).
+flight:best_r_action([bank_error(far_right), plane_rol_trend(std)], 17).
+flight:best_r_action([bank_error(left), plane_rol_trend(dec)], 26).
+flight:best_r_action([bank_error(left), plane_rol_trend(inc)], 9).
+flight:best_r_action([bank_error(left), plane_rol_trend(std)], 14).
+flight:best_r_action([bank_error(level), plane_rol_trend(dec)], 20).
+flight:best_r_action([bank_error(level), plane_rol_trend(inc)], 10).
+flight:best_r_action([bank_error(level), plane_rol_trend(std)], 21).
+flight:best_r_action([bank_error(right), plane_rol_trend(dec)], 13).
+flight:best_r_action([bank_error(right), plane_rol_trend(inc)], 27).
+flight:best_r_action([bank_error(right), plane_rol_trend(std)], 12).
+flight:q([bank_level(banked), elevation_trend(dec), path_error(down)], 34, -14.539187176661253).
+flight:q([bank_level(banked), elevation_trend(dec), path_error(far_down)], 44, -18.29396868451226).
+flight:q([bank_level(banked), elevation_trend(dec), path_error(far_up)], 12, -21.115364996743004).
+flight:q([bank_level(banked), elevation_trend(dec), path_error(in_front)], 19, -14.157454199199071).
+flight:q([bank_level(banked), elevation_trend(dec), path_error(up)], 17, -17.607158226369332).
+flight:q([bank_level(banked), elevation_trend(inc), path_error(down)], 27, -14.509286851374302).
+flight:q([bank_level(banked), elevation_trend(inc), path_error(far_down)], 26, -20.207714270861608).
+flight:q([bank_level(banked), elevation_trend(inc), path_error(far_up)], 13, -21.006878855179753).
+flight:q([bank_level(banked), elevation_trend(inc), path_error(in_front)], 21, -13.785698462628014).
+flight:q([bank_level(banked), elevation_trend(inc), path_error(up)], 18, -17.73523943345821).
+flight:q([bank_level(banked), elevation_trend(std), path_error(down)], 35, -14.622106537367825).
+flight:q([bank_level(banked), elevation_trend(std), path_error(far_down)], 40, -18.894080576678583).
+flight:q([bank_level(banked), elevation_trend(std), path_error(far_up)], 14, -20.947821958517363).
+flight:q([bank_level(banked), elevation_trend(std), path_error(in_front)], 20, -14.02988051813558).
+flight:q([bank_level(banked), elevation_trend(std), path_error(up)], 16, -17.457114885677587).
+flight:q([bank_level(level), elevation_trend(dec), path_error(down)], 6, -13.054504660211345).
+flight:q([bank_level(level), elevation_trend(dec), path_error(far_down)], 24, -20.35482000705269).
+flight:q([bank_level(level), elevation_trend(dec), path_error(far_up)], 11, -20.319646680704558).
+flight:q([bank_level(level), elevation_trend(dec), path_error(in_front)], 4, -12.916257085884698).
+flight:q([bank_level(level), elevation_trend(dec), path_error(up)], 2, -17.708226096033595).
+flight:q([bank_level(level), elevation_trend(inc), path_error(down)], 25, -14.07098387428709).
+flight:q([bank_level(level), elevation_trend(inc), path_error(far_down)], 23, -19.977947375574804).
+flight:q([bank_level(level), elevation_trend(inc), path_error(far_up)], 9, -16.735080252840376).
+flight:q([bank_level(level), elevation_trend(inc), path_error(in_front)], 7, -12.492276177723463).
+flight:q([bank_level(level), elevation_trend(inc), path_error(up)], 3, -16.28439333358145).
+flight:q([bank_level(level), elevation_trend(std), path_error(down)], 8, -13.334195053955119).
+flight:q([bank_level(level), elevation_trend(std), path_error(far_down)], 22, -20.698985845436304).
+flight:q([bank_level(level), elevation_trend(std), path_error(far_up)], 10, -17.279241065354707).
+flight:q([bank_level(level), elevation_trend(std), path_error(in_front)], 5, -13.337033094684971).
+flight:q([bank_level(level), elevation_trend(std), path_error(up)], 1, -17.768252323844596).
+flight:q([bank_level(steep), elevation_trend(dec), path_error(down)], 29, -15.343002457243882).
+flight:q([bank_level(steep), elevation_trend(dec), path_error(far_down)], 45, -18.456500343986757).
+flight:q([bank_level(steep), elevation_trend(dec), path_error(far_up)], 15, -21.302537694258152).
+flight:q([bank_level(steep), elevation_trend(dec), path_error(in_front)], 33, -13.825807222944725).
+flight:q([bank_level(steep), elevation_trend(dec), path_error(up)], 37, -17.894781042070786).
+flight:q([bank_level(steep), elevation_trend(inc), path_error(down)], 28, -15.509302019268306).
+flight:q([bank_level(steep), elevation_trend(inc), path_error(far_down)], 41, -18.677587306471416).
+flight:q([bank_level(steep), elevation_trend(inc), path_error(far_up)], 43, -21.452815857064817).
+flight:q([bank_level(steep), elevation_trend(inc), path_error(in_front)], 32, -13.94041920799542).
+flight:q([bank_level(steep), elevation_trend(inc), path_error(up)], 39, -18.05067320380809).
+flight:q([bank_level(steep), elevation_trend(std), path_error(down)], 30, -15.153655157000625).
+flight:q([bank_level(steep), elevation_trend(std), path_error(far_down)], 42, -18.543984273534193).
+flight:q([bank_level(steep), elevation_trend(std), path_error(far_up)], 36, -21.31397742841594).
+flight:q([bank_level(steep), elevation_trend(std), path_error(in_front)], 31, -14.07749044977776).
+flight:q([bank_level(steep), elevation_trend(std), path_error(up)], 38, -18.04675240638145).
+flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(down)], 34).
 flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(far_down)], 44).
-flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(far_up)], 36).
-flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(in_front)], 10).
-flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(up)], 20).
+flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(far_up)], 12).
+flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(in_front)], 19).
+flight:best_r_action([bank_level(banked), elevation_trend(dec), path_error(up)], 17).
 flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(down)], 27).
 flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(far_down)], 26).
-flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(far_up)], 42).
-flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(in_front)], 12).
-flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(up)], 13).
-flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(down)], 28).
-flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(far_down)], 30).
-flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(far_up)], 41).
-flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(in_front)], 11).
-flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(up)], 19).
-flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(down)], 7).
-flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(far_down)], 29).
-flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(far_up)], 23).
+flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(far_up)], 13).
+flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(in_front)], 21).
+flight:best_r_action([bank_level(banked), elevation_trend(inc), path_error(up)], 18).
+flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(down)], 35).
+flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(far_down)], 40).
+flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(far_up)], 14).
+flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(in_front)], 20).
+flight:best_r_action([bank_level(banked), elevation_trend(std), path_error(up)], 16).
+flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(down)], 6).
+flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(far_down)], 24).
+flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(far_up)], 11).
 flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(in_front)], 4).
 flight:best_r_action([bank_level(level), elevation_trend(dec), path_error(up)], 2).
-flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(down)], 9).
-flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(far_down)], 25).
-flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(far_up)], 21).
-flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(in_front)], 5).
+flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(down)], 25).
+flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(far_down)], 23).
+flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(far_up)], 9).
+flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(in_front)], 7).
 flight:best_r_action([bank_level(level), elevation_trend(inc), path_error(up)], 3).
 flight:best_r_action([bank_level(level), elevation_trend(std), path_error(down)], 8).
-flight:best_r_action([bank_level(level), elevation_trend(std), path_error(far_down)], 24).
-flight:best_r_action([bank_level(level), elevation_trend(std), path_error(far_up)], 22).
-flight:best_r_action([bank_level(level), elevation_trend(std), path_error(in_front)], 6).
+flight:best_r_action([bank_level(level), elevation_trend(std), path_error(far_down)], 22).
+flight:best_r_action([bank_level(level), elevation_trend(std), path_error(far_up)], 10).
+flight:best_r_action([bank_level(level), elevation_trend(std), path_error(in_front)], 5).
 flight:best_r_action([bank_level(level), elevation_trend(std), path_error(up)], 1).
-flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(down)], 33).
+flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(down)], 29).
 flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(far_down)], 45).
-flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(far_up)], 37).
-flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(in_front)], 17).
-flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(up)], 16).
-flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(down)], 31).
-flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(far_down)], 39).
-flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(far_up)], 40).
-flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(in_front)], 34).
-flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(up)], 15).
-flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(down)], 32).
-flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(far_down)], 43).
-flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(far_up)], 38).
-flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(in_front)], 18).
-flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(up)], 14).
+flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(far_up)], 15).
+flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(in_front)], 33).
+flight:best_r_action([bank_level(steep), elevation_trend(dec), path_error(up)], 37).
+flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(down)], 28).
+flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(far_down)], 41).
+flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(far_up)], 43).
+flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(in_front)], 32).
+flight:best_r_action([bank_level(steep), elevation_trend(inc), path_error(up)], 39).
+flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(down)], 30).
+flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(far_down)], 42).
+flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(far_up)], 36).
+flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(in_front)], 31).
+flight:best_r_action([bank_level(steep), elevation_trend(std), path_error(up)], 38).

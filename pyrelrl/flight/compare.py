@@ -1,0 +1,121 @@
+"""Experiments side by side: the chapter's Figures 4 (aileron) and 5 (elevation).
+
+Each run folder written by ``pyrelrl flight train`` holds ``curves.json`` (per block of
+flights) and ``policy.json`` (experiment name, r-action counts). Blocks can differ in size
+between runs, so the figures plot the *share* of a block's flights that passed every goal
+within 100 ft on that controller's axis (the chapter plots counts per 500 flights).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from pyrelrl.errors import ConfigError
+from pyrelrl.fileio import atomic_savefig, atomic_write_text
+
+
+def load_run(folder: str | Path) -> dict[str, Any]:
+    """Name, r-action counts and learning curve of one finished training run."""
+    folder = Path(folder)
+    rows: dict[str, Any] = {}
+    for name in ("curves.json", "policy.json"):
+        path = folder / name
+        if not path.is_file():
+            raise ConfigError(f"{path}: missing; is {folder} a finished `flight train` run?")
+        try:
+            rows[name] = json.loads(path.read_text(encoding="utf-8"))
+        except json.JSONDecodeError as exc:
+            raise ConfigError(f"{path}:{exc.lineno}: not valid JSON ({exc.msg})") from None
+    meta, curves = rows["policy.json"], rows["curves.json"]
+    blocks = []
+    for b in curves.get("blocks", []):
+        n = b["last"] - b["first"] + 1
+        blocks.append(
+            {
+                "last": b["last"],
+                "aileron": round(100 * b["all_goals_aileron"] / n, 2),
+                "elevation": round(100 * b["all_goals_elevation"] / n, 2),
+                "within_100ft": b["pct_within_100ft"],
+                "within_200ft": b["pct_within_200ft"],
+                "crashes": b["crashes"],
+            }
+        )
+    return {
+        "folder": str(folder),
+        "experiment": meta.get("experiment", folder.name),
+        "description": meta.get("description", ""),
+        "flights": curves.get("flights", 0),
+        "r_actions": meta.get("r_actions_final", {}),
+        "seconds": meta.get("training", {}).get("seconds"),
+        "blocks": blocks,
+    }
+
+
+def summary_table(runs: list[dict[str, Any]]) -> str:
+    """Markdown: one row per run, its r-actions and its first and last block."""
+    lines = [
+        "| experiment | flights | r-actions | first block: all goals al / el %, within 100 ft % "
+        "| last block: all goals al / el %, within 100 / 200 ft %, crashes |",
+        "|---|---|---|---|---|",
+    ]
+    for r in runs:
+        counts = " + ".join(f"{v} {k}" for k, v in r["r_actions"].items())
+        if not r["blocks"]:
+            lines.append(f"| {r['experiment']} | {r['flights']} | {counts} | - | - |")
+            continue
+        f, la = r["blocks"][0], r["blocks"][-1]
+        lines.append(
+            f"| {r['experiment']} | {r['flights']} | {counts} "
+            f"| {f['aileron']:g} / {f['elevation']:g}, {f['within_100ft']:g} "
+            f"| {la['aileron']:g} / {la['elevation']:g}, {la['within_100ft']:g} / "
+            f"{la['within_200ft']:g}, {la['crashes']} |"
+        )
+    return "\n".join(lines)
+
+
+def plot_comparison(runs: list[dict[str, Any]], path: str | Path, title: str = "") -> bool:
+    """Two panels as Figures 4 and 5; False (and no file) when matplotlib is missing."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, key, label in (
+        (axes[0], "aileron", "Figure 4: aileron (lateral within 100 ft at every goal)"),
+        (axes[1], "elevation", "Figure 5: elevation (vertical within 100 ft at every goal)"),
+    ):
+        for r in runs:
+            x = [b["last"] for b in r["blocks"]]
+            ax.plot(x, [b[key] for b in r["blocks"]], "o-", label=r["experiment"], ms=3)
+        ax.set_title(label, fontsize=9)
+        ax.set_xlabel("flights")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("% of a block's flights passing every goal")
+    axes[1].legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    atomic_savefig(fig, Path(path), dpi=90)
+    plt.close(fig)
+    return True
+
+
+def compare(folders: list[str | Path], out: str | Path) -> dict[str, Any]:
+    """Write ``OUT.json``, ``OUT.md`` and ``OUT.png`` comparing the runs; return the JSON."""
+    if not folders:
+        raise ConfigError("compare needs at least one run folder")
+    runs = [load_run(f) for f in folders]
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    result = {"runs": runs}
+    atomic_write_text(out.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
+    atomic_write_text(out.with_suffix(".md"), summary_table(runs) + "\n")
+    result["png"] = (
+        str(out.with_suffix(".png")) if plot_comparison(runs, out.with_suffix(".png")) else None
+    )
+    return result

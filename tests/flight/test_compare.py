@@ -1,0 +1,52 @@
+"""``pyrelrl flight compare``: Figures 4 and 5 from finished runs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from pyrelrl.errors import ConfigError
+from pyrelrl.flight.compare import compare, load_run
+from pyrelrl.flight.experiment import learning_curves
+
+
+def _run(folder: Path, name: str, passed: list[bool]) -> Path:
+    history = [
+        {"w100": 1.0 if p else 0.5, "w200": 1.0, "all_lat100": p, "all_vert100": False, "steps": 10}
+        for p in passed
+    ]
+    folder.mkdir()
+    (folder / "curves.json").write_text(json.dumps(learning_curves(history, 2)))
+    meta = {"experiment": name, "r_actions_final": {"al_c": 3, "el_c": 4}, "training": {}}
+    (folder / "policy.json").write_text(json.dumps(meta))
+    return folder
+
+
+def test_compare_writes_shares_per_block(tmp_path: Path) -> None:
+    a = _run(tmp_path / "a", "exp1", [True, False, True, True])
+    b = _run(tmp_path / "b", "exp4", [False, False, False])
+    result = compare([a, b], tmp_path / "out" / "fig")
+    first, second = result["runs"]
+    assert [x["aileron"] for x in first["blocks"]] == [50.0, 100.0]
+    assert [x["within_100ft"] for x in first["blocks"]] == [75.0, 100.0]
+    # The last block of b holds one flight: shares stay comparable across block sizes.
+    assert [x["last"] for x in second["blocks"]] == [2, 3]
+    assert [x["elevation"] for x in second["blocks"]] == [0.0, 0.0]
+    md = (tmp_path / "out" / "fig.md").read_text()
+    assert "| exp1 | 4 | 3 al_c + 4 el_c |" in md
+    assert (
+        json.loads((tmp_path / "out" / "fig.json").read_text())["runs"][1]["experiment"] == "exp4"
+    )
+    if result["png"]:
+        assert (tmp_path / "out" / "fig.png").stat().st_size > 0
+
+
+def test_unfinished_or_corrupt_run_is_named(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match="curves.json: missing"):
+        load_run(tmp_path)
+    run = _run(tmp_path / "r", "x", [True])
+    (run / "policy.json").write_text('{"experiment":\n  oops}')
+    with pytest.raises(ConfigError, match=r"policy\.json:2: not valid JSON"):
+        load_run(run)
