@@ -58,6 +58,9 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--algorithm", choices=["qlambda", "q"], default="qlambda")
     p.add_argument("--eval-every", type=int, default=0)
+    p.add_argument(
+        "--checkpoint-every", type=int, default=1000, help="episodes between checkpoints"
+    )
     p.add_argument("--resume", action="store_true")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_train)
@@ -125,6 +128,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     """Train a policy and write learned.pl, policy.pl, qtable.json (and train.json)."""
     from pyrelrl.krk.learning import TrainConfig, train_krk
 
+    if args.checkpoint_every < 1:
+        raise InputError(f"--checkpoint-every must be positive, got {args.checkpoint_every}")
     cfg = TrainConfig(
         size=args.size,
         episodes=args.episodes,
@@ -132,6 +137,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         trace_games=args.trace_games,
         algorithm=args.algorithm,
         eval_every=args.eval_every,
+        checkpoint_every=args.checkpoint_every,
         trace_files=[str(p) for p in args.traces],
     )
     _, _, rep = train_krk(
