@@ -142,3 +142,44 @@ def test_bc_then_policy_pilot_flies(short, prolog) -> None:
 
     res = fly_mission(FlightSim(), short, pilot, 0, 1)
     assert len(res.goals) == 1 and not res.crashed
+
+
+class _FaultyFDM:
+    """Wraps the JSBSim executive: one property reads as ``value`` or ``run()`` raises."""
+
+    def __init__(self, fdm, prop: str | None = None, value: float = 0.0, raise_on_run=False):
+        self.fdm, self.prop, self.value, self.raise_on_run = fdm, prop, value, raise_on_run
+
+    def __getitem__(self, key: str) -> float:
+        return self.value if key == self.prop else self.fdm[key]
+
+    def __setitem__(self, key: str, value: float) -> None:
+        self.fdm[key] = value
+
+    def run(self) -> bool:
+        if self.raise_on_run:
+            raise RuntimeError("JSBSim diverged")
+        return self.fdm.run()
+
+    def get_sim_time(self) -> float:
+        return self.fdm.get_sim_time()
+
+
+@pytest.mark.parametrize(
+    ("fault", "reason"),
+    [
+        ({"prop": "velocities/vc-kts", "value": float("nan")}, "non-finite state"),
+        ({"prop": "position/h-sl-ft", "value": 20.0}, "below floor"),
+        ({"raise_on_run": True}, "simulation error: RuntimeError"),
+    ],
+)
+def test_simulator_faults_end_the_flight_with_the_crash_reward(short, fault, reason) -> None:
+    env = rel.FlightEnv(short, ("al", "el"), rewards=rel.Rewards(crash=-10.0))
+    env.reset(seed=0)
+    nil = {"al": t("move_stick", "nil"), "el": t("move_stick", "nil")}
+    env.step(nil)
+    env.sim._fdm = _FaultyFDM(env.sim._fdm, **fault)
+    _, reward, done, truncated, info = env.step(nil)
+    assert done and not truncated and reward == {"al": -10.0, "el": -10.0}
+    assert info["crashed"] and reason in info["crash_reason"]
+    env.reset(seed=1)  # a fresh flight after the fault
