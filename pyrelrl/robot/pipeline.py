@@ -43,11 +43,13 @@ from pyrelrl.learn import (
 )
 from pyrelrl.paths import domain_dir
 from pyrelrl.robot.experts import DRIVERS, make_driver
+from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.maps import RobotMap, load_map
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import default_classifier
 from pyrelrl.robot.planner import GridPlanner
 from pyrelrl.robot.relational import (
+    LWR_FEATURES,
     LWR_SCALE,
     MAX_STEPS,
     RobotEnv,
@@ -130,7 +132,8 @@ class Policy:
 
 
 def lwr_to_json(db: LWRDatabase) -> dict[str, Any]:
-    return {"scale": list(LWR_SCALE), "registers": db.to_json()}
+    """``lwr.json``: feature names, scales and the registers (with their weights)."""
+    return {"features": list(LWR_FEATURES), "scale": list(LWR_SCALE), "registers": db.to_json()}
 
 
 def load_policy(folder: str | Path, kind: str | None = None, backend: str | None = None) -> Policy:
@@ -155,7 +158,15 @@ def load_policy(folder: str | Path, kind: str | None = None, backend: str | None
     if lwr_path.exists():
         try:
             data = json.loads(lwr_path.read_text(encoding="utf-8"))
-            lwr = LWRDatabase.from_json(data["registers"], data["scale"])
+            feats = data.get("features")
+            if feats is not None and list(feats) != list(LWR_FEATURES):
+                raise ValueError(
+                    f"registers have features {feats}, this version uses {list(LWR_FEATURES)};"
+                    " train the policy again"
+                )
+            lwr = WeightedLWR.from_json(data["registers"], data["scale"])
+            if len(lwr.scale) != len(LWR_FEATURES):
+                raise ValueError(f"{len(lwr.scale)} scales for {len(LWR_FEATURES)} features")
         except (KeyError, ValueError, TypeError) as e:
             raise ConfigError(f"bad LWR register file: {e}", lwr_path) from e
     return Policy(domain, kind, tables[kind], lwr, folder)

@@ -30,10 +30,11 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import Term, t
-from pyrelrl.learn import Frame, LWRDatabase, Transition
+from pyrelrl.learn import Frame, Transition
 from pyrelrl.robot.experts import _densify, discrete_action
 from pyrelrl.robot.features import relative
 from pyrelrl.robot.landmarks import Landmarks, extract
+from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.maps import PLACES, RobotMap, Task, load_map
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import PlaceClassifier, default_classifier, sample_poses
@@ -46,15 +47,20 @@ from pyrelrl.robot.world import DISCRETE_COMMANDS, World
 ROUTE_LOOKAHEAD = 0.6  # m, as the reference expert's pure pursuit
 REPLAN_DEVIATION = 0.8  # m off the route => plan again (navigate)
 LANE_HALF_WIDTH = 0.28  # m: robot radius 0.25 + 3 cm
-SIDE_CAP = 3.0  # m: free ranges are capped here in the state and in LWR features
+SIDE_CAP = 3.0  # m: free ranges are capped here in the state term
+BLOCKED_M = 0.45  # m: free_ahead(blocked) below this in rules.pl; the teacher never drives on
+FRONT_HALF_DEG = 22.5  # half width of the front sector of rules.pl
 PROGRESS_GAIN = 10.0  # reward per metre gained along the route (deviation, see docstring)
 STEP_COST = 0.1  # reward per decision (deviation)
 HIT_REWARD = -20.0
 GOAL_REWARD = 100.0
 MAX_STEPS = 1500
 KINDS = ("navigate", "follow", "chapter_navigate", "chapter_follow")
-LWR_FEATURES = ("route_angle", "route_dist", "free_ahead", "free_left", "free_right", "gap")
-LWR_SCALE = (15.0, 0.3, 0.3, 0.3, 0.3, 0.3)
+# LWR features: what the experts' commands are functions of (pure pursuit on the route
+# point, speed from the leader gap). The free ranges are left out: no expert looks at them,
+# and at a 0.3 m bandwidth they only split the neighbourhoods by wall geometry.
+LWR_FEATURES = ("route_angle", "route_dist", "gap")
+LWR_SCALE = (15.0, 0.3, 0.3)
 
 _RAD = np.radians(LASER_ANGLES_DEG)
 _COS, _SIN = np.cos(_RAD), np.sin(_RAD)
@@ -175,8 +181,9 @@ class Snapshot:
     free: tuple[float, float, float]
 
     def lwr_features(self) -> list[float]:
+        """The values of :data:`LWR_FEATURES`."""
         gap = self.leader[1] if self.leader is not None else 0.0
-        return [*self.route, *self.free, gap]
+        return [*self.route, gap]
 
 
 def snapshot(
@@ -237,15 +244,34 @@ def observe(obs: Observation, tracker: RouteTracker) -> tuple[Snapshot, Term]:
 
 def route_action(snap: Snapshot) -> str:
     """The scripted teacher's discrete action: pure pursuit on the route point (as the
-    planner expert), backing off when the leader is too close."""
+    planner expert), backing off when the leader is too close, and never driving into a
+    blocked lane (:func:`blocked_turn`)."""
     if snap.leader is not None and snap.leader[1] < 0.7:
         return "go_back"
+    if snap.free[0] < BLOCKED_M:
+        return blocked_turn(snap)
     err = math.radians(snap.route[0])
     if abs(err) > 0.9:
         return "turn_left" if err > 0 else "turn_right"
     v = 0.4 * (1.0 - 0.5 * abs(err) / 0.9)
     omega = 2.0 * v * math.sin(err) / max(snap.route[1], 1e-6)
     return discrete_action(v, float(np.clip(omega, -1.0, 1.0)))
+
+
+def blocked_turn(snap: Snapshot) -> str:
+    """The teacher's answer when the lane ahead is blocked: turn in place (always safe for a
+    round robot) towards the route point when it lies outside the front sector, otherwise
+    away from the nearer side.
+
+    The experts never reach a blocked lane, so the teacher is asked there; pure pursuit
+    alone would answer go_forward whenever the route point is roughly ahead and push the
+    robot into the wall end next to a door (the map2/map3 failures of issue 5).
+    """
+    a = snap.route[0] - 360.0 * round(snap.route[0] / 360.0)
+    if a >= FRONT_HALF_DEG or a < -FRONT_HALF_DEG:  # rules.pl's front is [-22.5, 22.5)
+        return "turn_left" if a > 0 else "turn_right"
+    _, left, right = snap.free
+    return "turn_right" if left < right else "turn_left"
 
 
 # ---------------------------------------------------------------------------------------
@@ -361,7 +387,8 @@ class RobotEnv:
 
 class RouteTeacher:
     """Scripted teacher: asked only when no r-action applies; answers with the planner
-    expert's discrete choice for the current route point."""
+    expert's discrete choice for the current route point, turning in place when the lane
+    ahead is blocked (:func:`route_action`)."""
 
     def __init__(self, env: RobotEnv):
         self.env = env
@@ -493,13 +520,31 @@ def lwr_key(rstate: tuple, action: str) -> tuple:
     return (*rstate, t("action", action))
 
 
-def build_lwr(domain: Any, traces: Iterable[TraceStates], kind: str) -> LWRDatabase:
-    """The register database (r-state + action, features, (v, omega)) of the traces."""
-    db = LWRDatabase(LWR_SCALE)
-    for ts in traces:
+def metres_per_step(trace: Trace) -> float:
+    """Path length of a trace over its number of steps (its mean speed per decision)."""
+    if len(trace.steps) < 2:
+        return 0.0
+    xy = np.array([st.pose[:2] for st in trace.steps], dtype=float)
+    return float(np.hypot(*np.diff(xy, axis=0).T).sum()) / len(trace.steps)
+
+
+def build_lwr(domain: Any, traces: Iterable[TraceStates], kind: str) -> WeightedLWR:
+    """The register database (r-state + action, features, (v, omega)) of the traces.
+
+    Each register weighs its trace's metres per step, normalised to a mean of 1 over the
+    traces: each trace counts by the route it covers, not by how long it took (a slow
+    driver leaves more registers per metre; see :mod:`pyrelrl.robot.lwr`).
+    """
+    traces = list(traces)
+    per = [metres_per_step(ts.trace) for ts in traces]
+    moving = [p for p in per if p > 0]
+    unit = float(np.mean(moving)) if moving else 1.0
+    db = WeightedLWR(LWR_SCALE)
+    for ts, p in zip(traces, per, strict=True):
+        w = p / unit if p > 0 else 1.0
         for term, snap, st in zip(ts.terms, ts.snaps, ts.trace.steps, strict=True):
             rs = domain.rstate(kind, term)
-            db.add(lwr_key(rs, st.action), snap.lwr_features(), (st.v, st.omega))
+            db.add(lwr_key(rs, st.action), snap.lwr_features(), (st.v, st.omega), w)
     return db
 
 

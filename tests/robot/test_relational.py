@@ -1,4 +1,5 @@
-"""Relations of domains/robot/rules.pl, the state term, BC, LWR, eval JSON, train + resume."""
+"""Relations of domains/robot/rules.pl, the state term, BC, teacher, LWR, eval JSON, train +
+resume."""
 
 from __future__ import annotations
 
@@ -11,12 +12,18 @@ import pytest
 from pyrelrl.engine import Var, t
 from pyrelrl.learn import Domain, LWRDatabase, clone
 from pyrelrl.robot.landmarks import Landmark, Landmarks
+from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.relational import (
+    LWR_FEATURES,
+    LWR_SCALE,
     RobotEnv,
     Snapshot,
+    build_lwr,
     frames,
     free_ranges,
     lwr_key,
+    metres_per_step,
+    route_action,
     rules_path,
     sample_states,
     state_term,
@@ -168,15 +175,102 @@ def test_bc_from_short_trace(prolog, map1, tmp_path: Path) -> None:
 
 def test_lwr_command_on_hand_made_registers() -> None:
     rs = ("r",)
-    db = LWRDatabase((15.0, 0.3, 0.3, 0.3, 0.3, 0.3))
+    db = LWRDatabase(LWR_SCALE)
     key = lwr_key(rs, "go_forward")
-    db.add(key, [0, 0.6, 3, 1, 1, 0], [0.4, 0.0])
-    db.add(key, [20, 0.6, 3, 1, 1, 0], [0.3, 0.5])
-    near0 = db.predict(key, [1, 0.6, 3, 1, 1, 0])
+    db.add(key, [0, 0.6, 0], [0.4, 0.0])
+    db.add(key, [20, 0.6, 0], [0.3, 0.5])
+    near0 = db.predict(key, [1, 0.6, 0])
     assert near0 is not None and near0[0] > 0.38 and near0[1] < 0.1
-    mid = db.predict(key, [10, 0.6, 3, 1, 1, 0])
+    mid = db.predict(key, [10, 0.6, 0])
     assert mid == pytest.approx([0.35, 0.25], abs=1e-6)
-    assert db.predict(lwr_key(rs, "turn_left"), [0, 0.6, 3, 1, 1, 0]) is None
+    assert db.predict(lwr_key(rs, "turn_left"), [0, 0.6, 0]) is None
+
+
+def test_lwr_features_are_the_experts_inputs() -> None:
+    s = snap(route=(12.0, 0.6), free=(0.5, 0.4, 2.0), leader=(3.0, 1.2, False))
+    assert len(LWR_FEATURES) == len(LWR_SCALE) == 3
+    assert s.lwr_features() == [12.0, 0.6, 1.2]
+    assert snap(route=(-5.0, 0.6)).lwr_features() == [-5.0, 0.6, 0.0]
+
+
+def test_weighted_lwr() -> None:
+    rng = np.random.default_rng(0)
+    key = ("r",)  # r-states are tuples (JSON keeps them as lists of terms)
+    xs = rng.uniform([-40, 0.4, 0], [40, 0.8, 2], size=(30, 3))
+    ys = np.column_stack([0.4 - 0.002 * np.abs(xs[:, 0]), 0.02 * xs[:, 0]])
+    plain, unit, heavy = LWRDatabase(LWR_SCALE), WeightedLWR(LWR_SCALE), WeightedLWR(LWR_SCALE)
+    for i, (x, y) in enumerate(zip(xs, ys, strict=True)):
+        plain.add(key, x, y)
+        unit.add(key, x, y)
+        heavy.add(key, x, y, 5.0 if i == 0 else 1.0)
+    for q in ([0, 0.6, 1], [25, 0.5, 0.2]):
+        assert unit.predict(key, q) == pytest.approx(plain.predict(key, q), abs=1e-9)
+    # a heavy register pulls the mean towards its own command
+    mean_u = WeightedLWR(LWR_SCALE, linear=False)
+    mean_h = WeightedLWR(LWR_SCALE, linear=False)
+    for i, (x, y) in enumerate(zip(xs, ys, strict=True)):
+        mean_u.add(key, x, y)
+        mean_h.add(key, x, y, 5.0 if i == 0 else 1.0)
+    q = xs[0] + [3.0, 0.0, 0.0]
+    du = abs(mean_u.predict(key, q)[1] - ys[0][1])
+    dh = abs(mean_h.predict(key, q)[1] - ys[0][1])
+    assert dh < du
+    back = WeightedLWR.from_json(heavy.to_json(), LWR_SCALE)
+    assert back.predict(key, q) == pytest.approx(heavy.predict(key, q), abs=1e-9)
+    assert WeightedLWR.from_json(plain.to_json(), LWR_SCALE).predict(key, q) == pytest.approx(
+        plain.predict(key, q), abs=1e-9
+    )
+    with pytest.raises(ValueError, match="weight"):
+        heavy.add(key, xs[0], ys[0], 0.0)
+
+
+def test_build_lwr_weighs_registers_per_metre(prolog, map1) -> None:
+    from pyrelrl.robot.traces import record_task
+
+    d = Domain(rules_path(), prolog=prolog)
+    slow, _ = record_task(map1, 2, "planner_slow", seed=0, max_steps=60)
+    fast, _ = record_task(map1, 2, "planner_fast", seed=0, max_steps=60)
+    states = [trace_states(tr, map1, tr.driver) for tr in (slow, fast)]
+    db = build_lwr(d, states, "navigate")
+    assert len(db) == len(slow.steps) + len(fast.steps)
+    ws = {round(w, 9) for v in db._w.values() for w in v}
+    assert len(ws) == 2  # one weight per trace
+    ps, pf = metres_per_step(slow), metres_per_step(fast)
+    assert 0 < ps < pf
+    assert sorted(ws) == pytest.approx([2 * ps / (ps + pf), 2 * pf / (ps + pf)], rel=1e-6)
+
+
+def test_blocked_lane_teacher() -> None:
+    ahead = snap(route=(0.0, 0.6), free=(3.0, 1.0, 1.0))
+    assert route_action(ahead) == "go_forward"
+    # blocked: turn in place, towards the route point outside the front sector ...
+    assert route_action(snap(route=(40.0, 0.6), free=(0.3, 1.0, 1.0))) == "turn_left"
+    assert route_action(snap(route=(-40.0, 0.6), free=(0.3, 1.0, 1.0))) == "turn_right"
+    assert route_action(snap(route=(-22.51, 0.6), free=(0.44, 1.0, 1.0))) == "turn_right"
+    # ... otherwise away from the nearer side
+    assert route_action(snap(route=(5.0, 0.6), free=(0.3, 0.4, 1.0))) == "turn_right"
+    assert route_action(snap(route=(-5.0, 0.6), free=(0.3, 1.0, 0.4))) == "turn_left"
+    # the leader too close still means backing off
+    near = snap(route=(0.0, 0.6), free=(0.3, 1.0, 1.0), leader=(0.0, 0.5, False))
+    assert route_action(near) == "go_back"
+    assert route_action(snap(route=(0.0, 0.6), free=(0.45, 1.0, 1.0))) == "go_forward"
+
+
+def test_policy_with_old_lwr_features_is_refused(tmp_path: Path) -> None:
+    from pyrelrl.errors import ConfigError
+    from pyrelrl.robot.pipeline import load_policy, shipped_policy
+
+    src = shipped_policy("navigate")
+    for name in ("learned.pl", "qtable.json", "training.json"):
+        (tmp_path / name).write_bytes((src / name).read_bytes())
+    old = ["route_angle", "route_dist", "free_ahead", "free_left", "free_right", "gap"]
+    lwr = {"features": old, "scale": [1.0] * 6, "registers": []}
+    (tmp_path / "lwr.json").write_text(json.dumps(lwr))
+    with pytest.raises(ConfigError, match="train the policy again"):
+        load_policy(tmp_path)
+    (tmp_path / "lwr.json").write_text(json.dumps({"scale": [1.0] * 6, "registers": []}))
+    with pytest.raises(ConfigError, match="6 scales"):
+        load_policy(tmp_path)
 
 
 def test_env_rewards_and_end(prolog, map1) -> None:
@@ -260,6 +354,9 @@ def test_shipped_policies_transfer(kind: str, map_name: str) -> None:
     m = load_map(map_name)
     disc = evaluate(pol, m, "discrete")
     cont = evaluate(pol, m, "continuous")
-    assert cont["success_rate"] >= 0.9
+    # issue 5: >= 95% in both modes on the maps not trained on, continuous faster
+    assert disc["success_rate"] >= 0.95
+    assert cont["success_rate"] >= 0.95
     assert cont["path_error"] < disc["path_error"]
     assert cont["proximity_penalty"] > disc["proximity_penalty"]
+    assert cont["time_s"] < disc["time_s"]

@@ -157,118 +157,124 @@ robot:(r_action(50, follow, A, go_forward):-free_ahead(A, open), goal_reached(A,
 robot:(r_action(51, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
 
 % r-action 52, kind follow, from training episode 3 step 80
-robot:(r_action(52, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
+robot:(r_action(52, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
 
-% r-action 53, kind follow, from training episode 3 step 84
-robot:(r_action(53, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 53, kind follow, from training episode 3 step 85
+robot:(r_action(53, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 54, kind follow, from training episode 3 step 92
-robot:(r_action(54, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
+% r-action 54, kind follow, from training episode 3 step 97
+robot:(r_action(54, follow, A, turn_left):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
 
-% r-action 55, kind follow, from training episode 3 step 98
-robot:(r_action(55, follow, A, turn_left):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 55, kind follow, from training episode 4 step 99
+robot:(r_action(55, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, ok)).
 
-% r-action 56, kind follow, from training episode 3 step 105
-robot:(r_action(56, follow, A, turn_left):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
+% r-action 56, kind follow, from training episode 4 step 109
+robot:(r_action(56, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
-% r-action 57, kind follow, from training episode 3 step 482
-robot:(r_action(57, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, ok)).
+% r-action 57, kind follow, from training episode 4 step 110
+robot:(r_action(57, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 58, kind follow, from training episode 3 step 486
-robot:(r_action(58, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 58, kind follow, from training episode 4 step 111
+robot:(r_action(58, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 59, kind follow, from training episode 4 step 99
-robot:(r_action(59, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, ok)).
+% r-action 59, kind follow, from training episode 4 step 123
+robot:(r_action(59, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 60, kind follow, from training episode 4 step 109
-robot:(r_action(60, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, ok)).
+% r-action 60, kind follow, from training episode 4 step 145
+robot:(r_action(60, follow, A, turn_left):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
 
-% r-action 61, kind follow, from training episode 4 step 110
-robot:(r_action(61, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 61, kind follow, from training episode 5 step 210
+robot:(r_action(61, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, ok)).
 
-% r-action 62, kind follow, from training episode 4 step 119
-robot:(r_action(62, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 62, kind follow, from training episode 5 step 218
+robot:(r_action(62, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 63, kind follow, from training episode 5 step 235
-robot:(r_action(63, follow, A, turn_right):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 63, kind follow, from training episode 6 step 134
+robot:(r_action(63, follow, A, turn_right):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
 
-% r-action 64, kind follow, from training episode 6 step 129
-robot:(r_action(64, follow, A, turn_right):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
+% r-action 64, kind follow, from training episode 6 step 151
+robot:(r_action(64, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 65, kind follow, from training episode 6 step 149
-robot:(r_action(65, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
+% r-action 65, kind follow, from training episode 6 step 153
+robot:(r_action(65, follow, A, turn_right):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 66, kind follow, from training episode 6 step 152
-robot:(r_action(66, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, left_tight)).
+% r-action 66, kind follow, from training episode 6 step 214
+robot:(r_action(66, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 67, kind follow, from training episode 6 step 216
-robot:(r_action(67, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 67, kind follow, from training episode 6 step 222
+robot:(r_action(67, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 68, kind follow, from training episode 6 step 223
-robot:(r_action(68, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 68, kind follow, from training episode 6 step 242
+robot:(r_action(68, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
 
-% r-action 69, kind follow, from training episode 6 step 226
-robot:(r_action(69, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 69, kind follow, from training episode 6 step 258
+robot:(r_action(69, follow, A, turn_left):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
 
-% r-action 70, kind follow, from training episode 6 step 308
-robot:(r_action(70, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
+% r-action 70, kind follow, from training episode 6 step 260
+robot:(r_action(70, follow, A, turn_left):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
 
-% r-action 71, kind follow, from training episode 6 step 315
-robot:(r_action(71, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 71, kind follow, from training episode 6 step 274
+robot:(r_action(71, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
 
-% r-action 72, kind follow, from training episode 17 step 77
-robot:(r_action(72, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 72, kind follow, from training episode 6 step 275
+robot:(r_action(72, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
 
-% r-action 73, kind follow, from training episode 17 step 82
-robot:(r_action(73, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 73, kind follow, from training episode 6 step 283
+robot:(r_action(73, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 74, kind follow, from training episode 21 step 32
-robot:(r_action(74, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 74, kind follow, from training episode 6 step 284
+robot:(r_action(74, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 75, kind follow, from training episode 21 step 35
-robot:(r_action(75, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 75, kind follow, from training episode 7 step 112
+robot:(r_action(75, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 76, kind follow, from training episode 22 step 405
-robot:(r_action(76, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 76, kind follow, from training episode 7 step 473
+robot:(r_action(76, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
-% r-action 77, kind follow, from training episode 25 step 99
-robot:(r_action(77, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 77, kind follow, from training episode 9 step 57
+robot:(r_action(77, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 78, kind follow, from training episode 26 step 60
-robot:(r_action(78, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 78, kind follow, from training episode 9 step 64
+robot:(r_action(78, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 79, kind follow, from training episode 26 step 438
-robot:(r_action(79, follow, A, turn_left):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
+% r-action 79, kind follow, from training episode 9 step 66
+robot:(r_action(79, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 80, kind follow, from training episode 26 step 457
-robot:(r_action(80, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, ok)).
+% r-action 80, kind follow, from training episode 12 step 275
+robot:(r_action(80, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 81, kind follow, from training episode 26 step 458
-robot:(r_action(81, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 81, kind follow, from training episode 17 step 77
+robot:(r_action(81, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 82, kind follow, from training episode 27 step 105
-robot:(r_action(82, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 82, kind follow, from training episode 18 step 58
+robot:(r_action(82, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 83, kind follow, from training episode 29 step 46
-robot:(r_action(83, follow, A, turn_left):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
+% r-action 83, kind follow, from training episode 21 step 35
+robot:(r_action(83, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 84, kind follow, from training episode 29 step 58
-robot:(r_action(84, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, ok)).
+% r-action 84, kind follow, from training episode 25 step 99
+robot:(r_action(84, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 85, kind follow, from training episode 32 step 206
-robot:(r_action(85, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
+% r-action 85, kind follow, from training episode 30 step 79
+robot:(r_action(85, follow, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), leader_gap(A, ok), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 86, kind follow, from training episode 40 step 236
-robot:(r_action(86, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, ok)).
+% r-action 86, kind follow, from training episode 32 step 206
+robot:(r_action(86, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
 
-% r-action 87, kind follow, from training episode 40 step 239
-robot:(r_action(87, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 87, kind follow, from training episode 32 step 212
+robot:(r_action(87, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 88, kind follow, from training episode 52 step 397
-robot:(r_action(88, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
+% r-action 88, kind follow, from training episode 46 step 72
+robot:(r_action(88, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
-% r-action 89, kind follow, from training episode 52 step 426
-robot:(r_action(89, follow, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 89, kind follow, from training episode 46 step 74
+robot:(r_action(89, follow, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, ok), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
-% r-action 90, kind follow, from training episode 52 step 441
-robot:(r_action(90, follow, A, turn_left):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
+% r-action 90, kind follow, from training episode 49 step 131
+robot:(r_action(90, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, ok)).
+
+% r-action 91, kind follow, from training episode 66 step 75
+robot:(r_action(91, follow, A, go_forward):-free_ahead(A, open), goal_reached(A, false), leader_gap(A, ok), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+
+% r-action 92, kind follow, from training episode 85 step 218
+robot:(r_action(92, follow, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), leader_gap(A, far), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).

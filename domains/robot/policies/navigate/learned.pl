@@ -112,64 +112,79 @@ robot:(r_action(35, navigate, A, turn_right):-free_ahead(A, blocked), goal_reach
 robot:(r_action(36, navigate, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, ok)).
 
 % r-action 37, kind navigate, from training episode 1 step 501
-robot:(r_action(37, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, ok)).
+robot:(r_action(37, navigate, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
 % r-action 38, kind navigate, from training episode 1 step 502
-robot:(r_action(38, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+robot:(r_action(38, navigate, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 39, kind navigate, from training episode 3 step 108
-robot:(r_action(39, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
+% r-action 39, kind navigate, from training episode 4 step 146
+robot:(r_action(39, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, ok)).
 
-% r-action 40, kind navigate, from training episode 3 step 115
-robot:(r_action(40, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 40, kind navigate, from training episode 4 step 156
+robot:(r_action(40, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, ok)).
 
-% r-action 41, kind navigate, from training episode 3 step 123
-robot:(r_action(41, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 41, kind navigate, from training episode 4 step 171
+robot:(r_action(41, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 42, kind navigate, from training episode 6 step 49
-robot:(r_action(42, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 42, kind navigate, from training episode 7 step 87
+robot:(r_action(42, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 43, kind navigate, from training episode 9 step 696
-robot:(r_action(43, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 43, kind navigate, from training episode 7 step 192
+robot:(r_action(43, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 44, kind navigate, from training episode 9 step 737
-robot:(r_action(44, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
+% r-action 44, kind navigate, from training episode 9 step 283
+robot:(r_action(44, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, left_tight)).
 
-% r-action 45, kind navigate, from training episode 9 step 743
-robot:(r_action(45, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
+% r-action 45, kind navigate, from training episode 10 step 72
+robot:(r_action(45, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 46, kind navigate, from training episode 15 step 15
-robot:(r_action(46, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(back_right, close)), side_clearance(A, ok)).
+% r-action 46, kind navigate, from training episode 10 step 75
+robot:(r_action(46, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
 
-% r-action 47, kind navigate, from training episode 17 step 81
-robot:(r_action(47, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
+% r-action 47, kind navigate, from training episode 10 step 77
+robot:(r_action(47, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
 
-% r-action 48, kind navigate, from training episode 17 step 83
-robot:(r_action(48, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
+% r-action 48, kind navigate, from training episode 17 step 81
+robot:(r_action(48, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, left_tight)).
 
-% r-action 49, kind navigate, from training episode 17 step 220
-robot:(r_action(49, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, left_tight)).
+% r-action 49, kind navigate, from training episode 18 step 749
+robot:(r_action(49, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 50, kind navigate, from training episode 20 step 94
-robot:(r_action(50, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 50, kind navigate, from training episode 18 step 751
+robot:(r_action(50, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_left, close)), side_clearance(A, right_tight)).
 
-% r-action 51, kind navigate, from training episode 24 step 592
-robot:(r_action(51, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 51, kind navigate, from training episode 20 step 96
+robot:(r_action(51, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
 
-% r-action 52, kind navigate, from training episode 26 step 129
-robot:(r_action(52, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, slight_left), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
+% r-action 52, kind navigate, from training episode 20 step 99
+robot:(r_action(52, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, right_tight)).
 
-% r-action 53, kind navigate, from training episode 26 step 635
-robot:(r_action(53, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
+% r-action 53, kind navigate, from training episode 20 step 102
+robot:(r_action(53, navigate, A, go_forward):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, right_tight)).
 
-% r-action 54, kind navigate, from training episode 29 step 140
+% r-action 54, kind navigate, from training episode 23 step 499
 robot:(r_action(54, navigate, A, turn_left):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
 
-% r-action 55, kind navigate, from training episode 56 step 207
-robot:(r_action(55, navigate, A, turn_right):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(right, close)), side_clearance(A, left_tight)).
+% r-action 55, kind navigate, from training episode 24 step 95
+robot:(r_action(55, navigate, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 56, kind navigate, from training episode 62 step 28
-robot:(r_action(56, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(back_left, close)), side_clearance(A, ok)).
+% r-action 56, kind navigate, from training episode 25 step 38
+robot:(r_action(56, navigate, A, go_forward):-free_ahead(A, tight), goal_reached(A, false), route_heading(A, off), route_position(A, pos(front_right, close)), side_clearance(A, left_tight)).
 
-% r-action 57, kind navigate, from training episode 96 step 97
-robot:(r_action(57, navigate, A, go_forward):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+% r-action 57, kind navigate, from training episode 26 step 42
+robot:(r_action(57, navigate, A, turn_right):-free_ahead(A, open), goal_reached(A, false), route_heading(A, off), route_position(A, pos(back_right, close)), side_clearance(A, ok)).
+
+% r-action 58, kind navigate, from training episode 28 step 95
+robot:(r_action(58, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+
+% r-action 59, kind navigate, from training episode 52 step 85
+robot:(r_action(59, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(back_left, close)), side_clearance(A, ok)).
+
+% r-action 60, kind navigate, from training episode 52 step 114
+robot:(r_action(60, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, slight_right), route_position(A, pos(front, close)), side_clearance(A, right_tight)).
+
+% r-action 61, kind navigate, from training episode 62 step 39
+robot:(r_action(61, navigate, A, turn_left):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, off), route_position(A, pos(left, close)), side_clearance(A, right_tight)).
+
+% r-action 62, kind navigate, from training episode 73 step 470
+robot:(r_action(62, navigate, A, turn_right):-free_ahead(A, blocked), goal_reached(A, false), route_heading(A, ahead), route_position(A, pos(front, close)), side_clearance(A, left_tight)).
