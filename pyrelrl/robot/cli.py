@@ -19,6 +19,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     rec.add_argument("--task", choices=["navigate", "follow"], required=True)
     rec.add_argument("--n", type=int, default=15, help="number of traces (default 15)")
     rec.add_argument("--out", type=Path, required=True, help="folder for the .jsonl traces")
+    rec.add_argument(
+        "--driver",
+        choices=["scripted", "keyboard", "joystick"],
+        default="scripted",
+        help="scripted drivers (default) or drive one task yourself (needs pygame-ce)",
+    )
+    rec.add_argument(
+        "--task-index",
+        type=int,
+        default=None,
+        help="by hand: which task of the map (default: first)",
+    )
     rec.set_defaults(func=cmd_record)
 
     tr = rsub.add_parser("train", help="BC + Q seeding + rQ-learning on one map")
@@ -66,9 +78,34 @@ def _map(name: str):
 def cmd_record(args: argparse.Namespace) -> int:
     from pyrelrl.robot.pipeline import record_traces
 
+    if args.driver != "scripted":
+        return _record_by_hand(args)
     traces = record_traces(_map(args.map), args.task, args.n, args.out)
     ok = sum(bool(t.summary and t.summary.get("success")) for t in traces)
     print(f"{len(traces)} traces written to {args.out} ({ok} successful)")
+    return 0
+
+
+def _record_by_hand(args: argparse.Namespace) -> int:
+    """One task driven by a person, saved next to the scripted traces (same format)."""
+    from pyrelrl.robot.teleop import HandDriver
+    from pyrelrl.robot.traces import record_task
+
+    m = _map(args.map)
+    ids = [i for i, tk in enumerate(m.tasks) if tk.kind == args.task]
+    index = ids[0] if args.task_index is None and ids else args.task_index
+    if index is None or index not in ids:
+        raise ConfigError(f"--task-index must be one of the map's {args.task} tasks: {ids}", m.path)
+    driver = HandDriver(m, joystick=args.driver == "joystick")
+    args.out.mkdir(parents=True, exist_ok=True)
+    n = 0
+    while (path := args.out / f"{args.task}_hand_{n:02d}.jsonl").exists():
+        n += 1
+    try:
+        trace, res = record_task(m, index, driver.name, out=path, controller=driver)
+    finally:
+        driver.close()
+    print(f"{len(trace.steps)} steps ({res.reason}, success {res.success}) written to {path}")
     return 0
 
 

@@ -97,6 +97,9 @@ def run_task(
             place_classifier,
         )
         v, omega = controller(obs)
+        if getattr(controller, "quit", False):  # a person ended the run (HandDriver)
+            reason = "ended"
+            break
         info = world.step(float(v), float(omega))
         x, y, _ = world.pose
         path.append((x, y))

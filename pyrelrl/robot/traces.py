@@ -23,6 +23,7 @@ from pyrelrl.fileio import atomic_write_text
 from pyrelrl.robot.experts import discrete_action, make_driver
 from pyrelrl.robot.landmarks import KINDS, Landmarks
 from pyrelrl.robot.maps import PLACES, RobotMap, load_map
+from pyrelrl.robot.observation import Controller
 from pyrelrl.robot.places import PlaceClassifier, default_classifier
 from pyrelrl.robot.run import RunResult, run_task
 from pyrelrl.robot.sensors import LASER_RAYS, SONAR_ANGLES_DEG
@@ -255,15 +256,17 @@ def record_task(
     out: str | Path | None = None,
     max_steps: int = 2000,
     place_classifier: PlaceClassifier | None = None,
+    controller: Controller | None = None,
 ) -> tuple[Trace, RunResult]:
-    """Drive task ``task_index`` with a scripted driver, recording every step (and writing
-    the trace to ``out`` if given)."""
+    """Drive task ``task_index`` with a scripted driver (or ``controller``, e.g. a person's
+    :class:`pyrelrl.robot.teleop.HandDriver`, named ``driver`` in the trace), recording every
+    step (and writing the trace to ``out`` if given)."""
     m = robot_map if isinstance(robot_map, RobotMap) else load_map(robot_map)
     if not 0 <= task_index < len(m.tasks):
         raise IndexError(f"task index {task_index} out of range (map has {len(m.tasks)})")
     task = m.tasks[task_index]
     world = World(m)
-    ctl = make_driver(driver, m, task, seed)
+    ctl = controller if controller is not None else make_driver(driver, m, task, seed)
     clf = place_classifier if place_classifier is not None else default_classifier()
     res = run_task(world, task, ctl, seed, max_steps, clf, keep_records=True)
     trace = Trace(m.name, task_index, task.kind, driver, seed, CONTROL_HZ)
