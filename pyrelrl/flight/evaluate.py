@@ -122,7 +122,13 @@ def fly_trials(job: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 def _parallel_outcomes(
-    policy: Policy, mission: Mission, turbulence: int, trials: int, seed: int, workers: int
+    policy: Policy,
+    mission: Mission,
+    turbulence: int,
+    trials: int,
+    seed: int,
+    workers: int,
+    progress: bool,
 ) -> list[dict[str, Any]]:
     chunks = [list(range(trials))[k :: workers * 4] for k in range(min(trials, workers * 4))]
     jobs = [
@@ -138,7 +144,7 @@ def _parallel_outcomes(
         for k, chunk in enumerate(chunks)
     ]
     with tempfile.TemporaryDirectory(prefix="pyrelrl-eval-") as tmp:
-        done = run_sweep(f"{__name__}:fly_trials", jobs, tmp, workers=workers, progress=False)
+        done = run_sweep(f"{__name__}:fly_trials", jobs, tmp, workers=workers, progress=progress)
     by_trial: dict[int, dict[str, Any]] = {}
     for job in jobs:
         by_trial.update(zip(job["trials"], done[job["id"]], strict=True))
@@ -166,17 +172,17 @@ def evaluate(
     miss: list[list[float]] = [[] for _ in range(n)]
     t0 = time.monotonic()
     if workers > 1 and trials > 1:
-        outcomes = _parallel_outcomes(policy, mission, turbulence, trials, seed, workers)
+        outcomes = _parallel_outcomes(policy, mission, turbulence, trials, seed, workers, progress)
     else:
         sim = FlightSim(policy.aircraft)
         bar = Progress(trials, f"eval {mission.name} T{turbulence}", enabled=progress)
         outcomes = []
+        passed = 0
         for i in range(trials):
-            outcomes.append(
-                _outcome(*fly_policy(policy, mission, turbulence, trial_seed(seed, i), sim))
-            )
-            done = sum(g[1] for o in outcomes for g in o["goals"])
-            bar.update(1, w100=float(done / (n * (i + 1))))
+            o = _outcome(*fly_policy(policy, mission, turbulence, trial_seed(seed, i), sim))
+            outcomes.append(o)
+            passed += sum(g[1] for g in o["goals"])
+            bar.update(1, w100=passed / (n * (i + 1)))
         bar.close()
     for o in outcomes:
         for index, within_100, within_200, miss_ft in o["goals"]:
