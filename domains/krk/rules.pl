@@ -16,7 +16,9 @@ One kind, `krk`, whose r-actions have postconditions (chapter Exhibits 1 and 3):
 
 Relations never mention N except to know where the edges are, so the same r-state and
 r-action vocabulary describes every board from 5x5 to 12x12. Distances and box sides are
-counted in squares and capped, never as fractions of the board.
+counted in squares and capped, never as fractions of the board; wk_behind is relative (on
+which side of the black king the white king stands, measured along the box's axes), so it
+needs no cap at all.
 */
 
 :- use_module(library(lists), [member/2, nth0/3]).
@@ -40,6 +42,7 @@ feature(krk, bk_edge).
 feature(krk, box).
 feature(krk, king_dist).
 feature(krk, wk_box).
+feature(krk, wk_behind).
 
 %!  post_feature(?Kind, ?Name) is nondet.
 %   Relations between a state and its successor (Name(+S1, +S2, -Value) is det).
@@ -54,6 +57,7 @@ post_feature(krk, l_pattern_after).
 post_feature(krk, rook_protected_after).
 post_feature(krk, bk_edge_after).
 post_feature(krk, wk_box_after).
+post_feature(krk, wk_behind_after).
 
 %!  generalize(+Kind, +Action, -General) is det.
 %   An induced r-action stands for every move of the same piece that satisfies its
@@ -76,6 +80,7 @@ feature_value(bk_edge, V) :- member(V, [corner, edge, near, mid, centre]).
 feature_value(box, V) :- box_value(V).
 feature_value(king_dist, V) :- member(V, [d2, d3, d4, far]).
 feature_value(wk_box, V) :- member(V, [inside, line, outside]).
+feature_value(wk_behind, V) :- member(V, [none, one, both, open]).
 
 yes_no(yes).
 yes_no(no).
@@ -242,6 +247,22 @@ wk_box(krk(_, sq(KF, KR), sq(F, R), sq(BF, BR)), V) :-
 same_side(A, B, X) :- ( A < X, B < X ; A > X, B > X ), !.
 same_side(_, B, X) :- B =:= X.
 
+%!  wk_behind(+State, -Where) is det.
+%   On how many of the box's two axes the white king stands beyond the black king, on the
+%   side of the board edge the rook's lines push it towards: none, one or both; open when
+%   the black king shares a file or rank with the rook. A white king "behind" the black king
+%   pushes it back towards the rook instead of towards the edge. Relative, so it means the
+%   same on every board size (unlike the capped box sides).
+wk_behind(krk(_, sq(KF, KR), sq(F, R), sq(BF, BR)), V) :-
+    (   ( BF =:= F ; BR =:= R )
+    ->  V = open
+    ;   SF is sign(BF - F), SR is sign(BR - R),
+        ( (KF - BF) * SF > 0 -> A = 1 ; A = 0 ),
+        ( (KR - BR) * SR > 0 -> B = 1 ; B = 0 ),
+        C is A + B,
+        nth0(C, [none, one, both], V)
+    ).
+
 % --- postconditions ------------------------------------------------------------------------
 
 %!  outcome(+S1, +S2, -What) is det.
@@ -300,6 +321,9 @@ bk_edge_after(_, S2, V) :- bk_edge(S2, V).
 
 %!  wk_box_after(+S1, +S2, -Where) is det.
 wk_box_after(_, S2, V) :- wk_box(S2, V).
+
+%!  wk_behind_after(+S1, +S2, -Where) is det.
+wk_behind_after(_, S2, V) :- wk_behind(S2, V).
 
 % --- moves -----------------------------------------------------------------------------
 
@@ -457,7 +481,7 @@ fast_solution(S, _, _, Id, M) :-
 %!  post_key_fast(+S1, +S2, -Values) is det.
 %   The values of every post_feature/2 in declaration order, computing the black king's
 %   replies once (the test suite checks it against the separate predicates).
-post_key_fast(S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB]) :-
+post_key_fast(S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB, Behind]) :-
     bk_moves(S2, Ms), length(Ms, NM),
     (   in_check(S2)
     ->  ( NM =:= 0 -> Out = mate ; hanging(S2) -> Out = hanging ; Out = check )
@@ -476,7 +500,8 @@ post_key_fast(S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB]) 
     l_pattern(S2, L),
     rook_protected(S2, Prot),
     bk_edge(S2, Edge),
-    wk_box(S2, WkB).
+    wk_box(S2, WkB),
+    wk_behind(S2, Behind).
 
 %!  fast_rstate_and_codes(+State, -RState, -Applicable) is det.
 %   As fast_rstate_and_actions/3 with every move written as one integer

@@ -6,14 +6,14 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from pyrelrl.engine import Term, Var, get_prolog, qualified, t
-from pyrelrl.errors import InputError
+from pyrelrl.errors import CheckpointError, InputError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.krk.board import Board, Move, Position, transform_position
 from pyrelrl.krk.experts import HeuristicExpert, NoisyExpert, OptimalExpert
@@ -25,6 +25,7 @@ from pyrelrl.krk.relational import (
     Rewards,
     move_term,
     position_term,
+    term_move,
 )
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.krk.traces import TracePly, generate_traces, read_traces
@@ -85,6 +86,24 @@ def read_trace_games(paths: Sequence[str | Path]) -> list[list[TracePly]]:
     return games
 
 
+def with_optimal_ties(games: Sequence[Sequence[TracePly]], tb: Tablebase) -> list[list[TracePly]]:
+    """The games with, after every white ply, one extra ply per other fastest-mating move of
+    the tablebase expert in that position (expert ``optimal-tie``): cloning then sees every
+    move the optimal expert would have been content with, not only the one it drew."""
+    out: list[list[TracePly]] = []
+    for game in games:
+        g: list[TracePly] = []
+        for p in game:
+            g.append(p)
+            if p.side != "w" or p.size != tb.n:
+                continue
+            for m in tb.best_white_moves(p.position):
+                if m != p.move:
+                    g.append(replace(p, move=m, expert="optimal-tie"))
+        out.append(g)
+    return out
+
+
 # --- behavioural cloning and seeding ------------------------------------------------------
 
 
@@ -103,7 +122,8 @@ def clone_games(
 ) -> CloneStats:
     """Algorithm 2 over the white plies: a new r-action for every uncovered frame.
 
-    Coverage is checked with the signature index; new clauses are asserted through
+    Coverage is checked with the signature index (fallback r-actions, ids from 900001, cover
+    nothing, so cloning can continue after they are consulted); new clauses are asserted through
     ``krk:induce_new/4`` and appended to the learned file once at the end.
     """
     st = CloneStats()
@@ -117,7 +137,7 @@ def clone_games(
             s = position_term(p.position, p.size)
             m = move_term(p.move)
             _, app = domain.rstate_and_actions(KIND, s)
-            if any(m in moves for moves in app.values()):
+            if any(m in moves for i, moves in app.items() if i < FALLBACK_MIN_ID):
                 st.covered += 1
                 continue
             res = domain.prolog.query_once(
@@ -237,6 +257,71 @@ def preference_seed(
 
 
 FALLBACK_MIN_ID = 900001
+
+
+def move_delta(tb: Tablebase, pos: Position, move: Move, loss: float) -> float:
+    """White moves a move wastes against optimal defence (0 for an optimal move), from the
+    tablebase; ``loss`` for a move that throws the win away (stalemate, rook lost)."""
+    board = tb.board
+    after = board.apply(pos, move)
+    if not board.black_moves(after):
+        return 0.0 if board.in_check(after) else loss
+    d_after = tb.dtm(after)
+    d0 = tb.dtm(pos)
+    if d_after is None or d0 is None:
+        return loss
+    return float(d_after - (d0 - 1))
+
+
+def quality_seed(
+    domain: KRKDomain,
+    q: QTable,
+    games: Sequence[Sequence[TracePly]],
+    tb: Tablebase,
+    *,
+    base: float = -60.0,
+    scale: float = 50.0,
+    loss: float = 30.0,
+    fallback_value: float = -61.0,
+) -> int:
+    """Q seeding from the tablebase expert's judgement of every applicable r-action.
+
+    A greedy r-action policy plays a uniformly chosen instance of the r-action it picks, so
+    what an r-action is worth in an r-state is the mean number of moves its instances waste
+    (:func:`move_delta`). For every (r-state, r-action) applicable in a white frame of the
+    traces (every expert's frames: the weaker ones visit more varied positions),
+    Q = base + scale / (1 + mean waste). Fallback r-actions get ``fallback_value``.
+    Returns the number of frames used.
+    """
+    total: dict[tuple[Any, int], float] = {}
+    count: dict[tuple[Any, int], int] = {}
+    frames = 0
+    seen: set[tuple[int, Position]] = set()
+    for game in games:
+        for p in game:
+            if p.side != "w" or tb.n != p.size or (p.size, p.position) in seen:
+                continue
+            seen.add((p.size, p.position))
+            frames += 1
+            rs, app = domain.rstate_and_actions(KIND, position_term(p.position, p.size))
+            deltas: dict[Any, float] = {}
+            for i, moves in app.items():
+                key = (rs, i)
+                vals = []
+                for m in moves:
+                    d = deltas.get(m)
+                    if d is None:
+                        d = move_delta(tb, p.position, term_move(m), loss)
+                        deltas[m] = d
+                    vals.append(d)
+                total[key] = total.get(key, 0.0) + float(np.mean(vals))
+                count[key] = count.get(key, 0) + 1
+    for key, c in count.items():
+        if key[1] >= FALLBACK_MIN_ID:
+            q[key] = fallback_value
+        else:
+            q[key] = base + scale / (1.0 + total[key] / c)
+    return frames
 
 
 # --- evaluation -----------------------------------------------------------------------------
@@ -395,7 +480,9 @@ class TrainConfig:
     gamma: float = 0.95
     lam: float = 0.8
     seed_sweeps: int = 3
-    seed_mode: str = "preference"
+    # "quality": the tablebase's mean waste of each applicable r-action's instances;
+    # "preference": how often the optimal expert chose it; "returns": replayed traces.
+    seed_mode: str = "quality"
     # Pessimistic seed (below the returns of a mate): RL raises what works instead of
     # abandoning the experts' choices for unexplored r-actions.
     seed_base: float = -60.0
@@ -407,6 +494,8 @@ class TrainConfig:
     max_moves: int = 50
     defence: str = "optimal"
     fallback: bool = True
+    # Clone every fastest-mating move of each traced position, not only the one played.
+    clone_ties: bool = True
     trace_files: list[str] = field(default_factory=list)
 
     def schedule(self, episode: int) -> tuple[float, float]:
@@ -476,22 +565,42 @@ def train_krk(
     rewards = Rewards()
     ck_dir = out / "checkpoints"
     state = load_checkpoint(ck_dir) if resume else None
+    if state is not None and int(state.get("seed", cfg.seed)) != cfg.seed:
+        raise CheckpointError(
+            f"the checkpoint was written by a run with seed {state['seed']}, not {cfg.seed}; "
+            "resume with the same seed or train into a new folder",
+            ck_dir,
+        )
     domain = make_domain(out, fresh=True)
     games = (
         read_trace_games(cfg.trace_files)
         if cfg.trace_files
         else expert_traces(tb, cfg.trace_games, cfg.seed)
     )
+    if cfg.clone_ties:
+        games = with_optimal_ties(games, tb)
     st = clone_games(domain, games, "expert traces")
     say(f"cloned {st.frames} white moves -> {st.induced} r-actions in {st.seconds:.1f}s")
     if cfg.fallback:
         domain.consult_extra(fallback_path())
     # Unseen pairs must rank below every seeded one, whatever the seed's level.
     q = QTable(
-        min(cfg.q_init, cfg.seed_base - 2.0) if cfg.seed_mode == "preference" else cfg.q_init
+        min(cfg.q_init, cfg.seed_base - 2.0)
+        if cfg.seed_mode in ("preference", "quality")
+        else cfg.q_init
     )
     if cfg.seed_mode == "returns":
         seeded = seed_from_games(domain, q, games, rewards, gamma=cfg.gamma, sweeps=cfg.seed_sweeps)
+    elif cfg.seed_mode == "quality":
+        seeded = quality_seed(
+            domain,
+            q,
+            games,
+            tb,
+            base=cfg.seed_base,
+            scale=cfg.seed_scale,
+            fallback_value=cfg.seed_base - 1.0,
+        )
     elif cfg.seed_mode == "preference":
         seeded = preference_seed(
             domain,
@@ -502,7 +611,9 @@ def train_krk(
             fallback_value=cfg.seed_base - 1.0,
         )
     else:
-        raise InputError(f"seed_mode must be 'returns' or 'preference', got {cfg.seed_mode!r}")
+        raise InputError(
+            f"seed_mode must be 'returns', 'preference' or 'quality', got {cfg.seed_mode!r}"
+        )
     curve: list[dict[str, Any]] = []
     start = 0
     if state is not None:

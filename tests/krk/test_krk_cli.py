@@ -7,12 +7,13 @@ import csv
 import json
 import shutil
 import subprocess
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from pyrelrl.errors import InputError, TraceError
+from pyrelrl.errors import CheckpointError, InputError, TraceError
 from pyrelrl.krk import cli
 from pyrelrl.krk.learning import FlatQ, TrainConfig, evaluate, read_trace_games, train_krk
 from pyrelrl.krk.tablebase import Tablebase
@@ -73,6 +74,12 @@ def test_short_training_beats_random_and_resumes(tmp_path):
     train_krk(cfg, tmp_path / "r", progress=False, tb=tb, stop_at=150)
     _, q2, rep2 = train_krk(cfg, tmp_path / "r", progress=False, tb=tb, resume=True)
     assert rep2.resumed_from == 150 and q2.values == q.values
+    # Resuming with another seed would mix two runs: refused, the checkpoint kept.
+    other = replace(cfg, seed=2)
+    before = sorted(p.read_bytes() for p in (tmp_path / "r" / "checkpoints").iterdir())
+    with pytest.raises(CheckpointError, match="seed 1, not 2"):
+        train_krk(other, tmp_path / "r", progress=False, tb=tb, resume=True)
+    assert sorted(p.read_bytes() for p in (tmp_path / "r" / "checkpoints").iterdir()) == before
 
 
 def test_eval_json_fields(tmp_path):

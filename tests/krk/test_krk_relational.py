@@ -67,6 +67,22 @@ def test_relations_are_board_size_independent(dom):
     assert dom.rstate(KIND, P("c3", "b2", "a1", 6)) == dom.rstate(KIND, P("c3", "b2", "a1", 12))
 
 
+def test_wk_behind_on_hand_made_positions(dom):
+    # Rook a6 fences the black king on e7 into files b-h, ranks 7-8 (towards h and 8).
+    assert feats(dom, P("e5", "a6", "e7"))["wk_behind"] == "none"  # pushing it to the edge
+    assert feats(dom, P("g5", "a6", "e7"))["wk_behind"] == "one"  # beyond it on the files
+    assert feats(dom, P("h8", "a6", "e7"))["wk_behind"] == "both"
+    # Rook c4, black king e3: box d-h x 1-3; the white king on f1 pushes it back to the rook.
+    assert feats(dom, P("f1", "c4", "e3"))["wk_behind"] == "both"
+    assert feats(dom, P("c4", "a4", "e4"))["wk_behind"] == "open"  # on the rook's rank
+    # Relative, so the same picture means the same on every board size.
+    for n in (5, 8, 12):
+        assert feats(dom, P("d3", "c2", "b1", n))["wk_behind"] == "none"
+        assert feats(dom, P("a3", "c2", "b1", n))["wk_behind"] == "one"
+    assert feats(dom, P("f4", "k7", "g6", 12))["wk_behind"] == "both"
+    assert feats(dom, P("f4", "k7", "g6", 12))["box"] == Term("box", 4, 5)
+
+
 def test_postconditions_check_mate_stalemate(dom):
     def sig(s, m):
         res = dom.prolog.query_once(qualified("krk", t("move_signature", s, m, Var("P"))))
@@ -82,6 +98,10 @@ def test_postconditions_check_mate_stalemate(dom):
     assert s["box_change"] == "shrinks" and s["outcome"] == "quiet"
     s = sig(P("c3", "b2", "a1"), mv("king", "c3", "d4"))
     assert s["outcome"] == "hanging" and s["kings_change"] == "farther"
+    # The rook crosses to the g-file (box a-f x 1-3, larger): the white king on f1 is no
+    # longer beyond the black king on the files, only on the ranks.
+    s = sig(P("f1", "c4", "e3"), mv("rook", "c4", "g4"))
+    assert s["wk_behind_after"] == "one" and s["box_change"] == "grows"
 
 
 @pytest.mark.parametrize("n", [5, 8, 12])
@@ -204,3 +224,54 @@ def test_shipped_policy_answers_best_action(prolog):
         t("best_action", "krk", KIND, s, Var("Id"), Var("Ms")), module="relrl"
     )
     assert res is not None and res["Ms"]
+
+
+def test_move_delta_and_optimal_ties(tb5):
+    from pyrelrl.krk.learning import move_delta, with_optimal_ties
+    from pyrelrl.krk.traces import TracePly
+
+    board = tb5.board
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        pos = tb5.sample_won_white(rng)
+        best = set(tb5.best_white_moves(pos))
+        for m in board.white_moves(pos):
+            d = move_delta(tb5, pos, m, loss=30.0)
+            assert (d == 0.0) == (m in best) and d >= 0.0
+    # A mating move wastes nothing, a stalemating one costs the loss (5x5, kings b3 / a1).
+    pos = Position(board.parse("b3"), board.parse("e2"), board.parse("a1"), "w")
+    kinds = set()
+    for m in board.white_moves(pos):
+        after = board.apply(pos, m)
+        if not board.black_moves(after):
+            mate = board.in_check(after)
+            kinds.add(mate)
+            assert move_delta(tb5, pos, m, 30.0) == (0.0 if mate else 30.0)
+    assert kinds == {True, False}
+    ply = TracePly(0, 0, 5, pos, tb5.best_white_moves(pos)[0], "optimal")
+    (game,) = with_optimal_ties([[ply]], tb5)
+    assert {p.move for p in game} == set(tb5.best_white_moves(pos))
+    assert [p.expert for p in game].count("optimal") == 1
+
+
+def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
+    from pyrelrl.krk.learning import quality_seed, with_optimal_ties
+    from pyrelrl.learn import QTable
+
+    path = tmp_path / "t.jsonl"
+    _trace(tb5, path, games=10)
+    games = with_optimal_ties(read_trace_games([path]), tb5)
+    clone_games(dom, games)
+    q = QTable(-62.0)
+    frames = quality_seed(dom, q, games, tb5)
+    assert frames > 0 and len(q) > 0
+    assert all(-60.0 <= v <= -10.0 for _, v in q.values.items())
+    # Seeded from one position, an r-action all of whose instances are optimal gets the top
+    # value and one whose instances all lose the rook or stalemate the bottom.
+    pos = games[0][0].position
+    one = QTable(-62.0)
+    assert quality_seed(dom, one, [[games[0][0]]], tb5) == 1
+    rs, app = dom.rstate_and_actions(KIND, position_term(pos, 5))
+    best = {move_term(m) for m in tb5.best_white_moves(pos)}
+    tops = [i for i, ms in app.items() if i < 900001 and set(ms) <= best]
+    assert tops and all(one[rs, i] == pytest.approx(-10.0) for i in tops)
