@@ -43,7 +43,6 @@ from pyrelrl.learn import (
 )
 from pyrelrl.paths import domain_dir
 from pyrelrl.robot.experts import DRIVERS, make_driver
-from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.maps import RobotMap, load_map
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import default_classifier
@@ -164,7 +163,7 @@ def load_policy(folder: str | Path, kind: str | None = None, backend: str | None
                     f"registers have features {feats}, this version uses {list(LWR_FEATURES)};"
                     " train the policy again"
                 )
-            lwr = WeightedLWR.from_json(data["registers"], data["scale"])
+            lwr = LWRDatabase.from_json(data["registers"], data["scale"])
             if len(lwr.scale) != len(LWR_FEATURES):
                 raise ValueError(f"{len(lwr.scale)} scales for {len(LWR_FEATURES)} features")
         except (KeyError, ValueError, TypeError) as e:

@@ -30,11 +30,10 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import Term, t
-from pyrelrl.learn import Frame, Transition
+from pyrelrl.learn import Frame, LWRDatabase, Transition
 from pyrelrl.robot.experts import _densify, discrete_action
 from pyrelrl.robot.features import relative
 from pyrelrl.robot.landmarks import Landmarks, extract
-from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.maps import PLACES, RobotMap, Task, load_map
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import PlaceClassifier, default_classifier, sample_poses
@@ -528,18 +527,18 @@ def metres_per_step(trace: Trace) -> float:
     return float(np.hypot(*np.diff(xy, axis=0).T).sum()) / len(trace.steps)
 
 
-def build_lwr(domain: Any, traces: Iterable[TraceStates], kind: str) -> WeightedLWR:
+def build_lwr(domain: Any, traces: Iterable[TraceStates], kind: str) -> LWRDatabase:
     """The register database (r-state + action, features, (v, omega)) of the traces.
 
     Each register weighs its trace's metres per step, normalised to a mean of 1 over the
     traces: each trace counts by the route it covers, not by how long it took (a slow
-    driver leaves more registers per metre; see :mod:`pyrelrl.robot.lwr`).
+    driver leaves more registers per metre; see :mod:`pyrelrl.learn.lwr`).
     """
     traces = list(traces)
     per = [metres_per_step(ts.trace) for ts in traces]
     moving = [p for p in per if p > 0]
     unit = float(np.mean(moving)) if moving else 1.0
-    db = WeightedLWR(LWR_SCALE)
+    db = LWRDatabase(LWR_SCALE)
     for ts, p in zip(traces, per, strict=True):
         w = p / unit if p > 0 else 1.0
         for term, snap, st in zip(ts.terms, ts.snaps, ts.trace.steps, strict=True):

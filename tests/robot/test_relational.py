@@ -12,7 +12,6 @@ import pytest
 from pyrelrl.engine import Var, t
 from pyrelrl.learn import Domain, LWRDatabase, clone
 from pyrelrl.robot.landmarks import Landmark, Landmarks
-from pyrelrl.robot.lwr import WeightedLWR
 from pyrelrl.robot.relational import (
     LWR_FEATURES,
     LWR_SCALE,
@@ -198,16 +197,16 @@ def test_weighted_lwr() -> None:
     key = ("r",)  # r-states are tuples (JSON keeps them as lists of terms)
     xs = rng.uniform([-40, 0.4, 0], [40, 0.8, 2], size=(30, 3))
     ys = np.column_stack([0.4 - 0.002 * np.abs(xs[:, 0]), 0.02 * xs[:, 0]])
-    plain, unit, heavy = LWRDatabase(LWR_SCALE), WeightedLWR(LWR_SCALE), WeightedLWR(LWR_SCALE)
+    plain, unit, heavy = LWRDatabase(LWR_SCALE), LWRDatabase(LWR_SCALE), LWRDatabase(LWR_SCALE)
     for i, (x, y) in enumerate(zip(xs, ys, strict=True)):
         plain.add(key, x, y)
-        unit.add(key, x, y)
+        unit.add(key, x, y, 3.0)  # the same prior everywhere changes nothing
         heavy.add(key, x, y, 5.0 if i == 0 else 1.0)
     for q in ([0, 0.6, 1], [25, 0.5, 0.2]):
         assert unit.predict(key, q) == pytest.approx(plain.predict(key, q), abs=1e-9)
     # a heavy register pulls the mean towards its own command
-    mean_u = WeightedLWR(LWR_SCALE, linear=False)
-    mean_h = WeightedLWR(LWR_SCALE, linear=False)
+    mean_u = LWRDatabase(LWR_SCALE, linear=False)
+    mean_h = LWRDatabase(LWR_SCALE, linear=False)
     for i, (x, y) in enumerate(zip(xs, ys, strict=True)):
         mean_u.add(key, x, y)
         mean_h.add(key, x, y, 5.0 if i == 0 else 1.0)
@@ -215,9 +214,9 @@ def test_weighted_lwr() -> None:
     du = abs(mean_u.predict(key, q)[1] - ys[0][1])
     dh = abs(mean_h.predict(key, q)[1] - ys[0][1])
     assert dh < du
-    back = WeightedLWR.from_json(heavy.to_json(), LWR_SCALE)
+    back = LWRDatabase.from_json(heavy.to_json(), LWR_SCALE)
     assert back.predict(key, q) == pytest.approx(heavy.predict(key, q), abs=1e-9)
-    assert WeightedLWR.from_json(plain.to_json(), LWR_SCALE).predict(key, q) == pytest.approx(
+    assert LWRDatabase.from_json(plain.to_json(), LWR_SCALE).predict(key, q) == pytest.approx(
         plain.predict(key, q), abs=1e-9
     )
     with pytest.raises(ValueError, match="weight"):
