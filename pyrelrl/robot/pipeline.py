@@ -41,6 +41,7 @@ from pyrelrl.learn import (
     seed_q,
     train,
 )
+from pyrelrl.learn.checkpoint import load_checkpoint
 from pyrelrl.paths import domain_dir
 from pyrelrl.robot.experts import DRIVERS, make_driver
 from pyrelrl.robot.maps import RobotMap, load_map
@@ -262,7 +263,8 @@ def train_policy(
     learned = out / "learned.pl"
     ckpt = out / "checkpoints"
     domain = Domain(rules_path(), prolog=get_prolog(backend))
-    resuming = resume and ckpt.exists() and any(ckpt.iterdir())
+    # A kill during the first checkpoint write leaves only a temporary file: not a resume.
+    resuming = resume and load_checkpoint(ckpt) is not None
     if not resuming and learned.exists():
         learned.unlink()
     domain.attach_learned(learned, load=resuming)

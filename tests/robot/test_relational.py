@@ -340,6 +340,15 @@ def test_train_resume_equals_uninterrupted(map1, tmp_path: Path) -> None:
     full = json.loads((tmp_path / "full" / "qtable.json").read_text())
     part = json.loads((tmp_path / "part" / "qtable.json").read_text())
     assert full == part
+    # Killed during its first checkpoint write: only a temporary file; --resume starts over.
+    stray = tmp_path / "stray" / "checkpoints"
+    stray.mkdir(parents=True)
+    (stray / ".checkpoint.json.1234.tmp").write_text('{"trunc')
+    train_policy(map1, "navigate", tmp_path / "stray", episodes=2, resume=True, **kw)
+    assert json.loads((tmp_path / "stray" / "qtable.json").read_text()) == full
+    assert (tmp_path / "stray" / "learned.pl").read_text() == (
+        tmp_path / "full" / "learned.pl"
+    ).read_text()
 
 
 @pytest.mark.slow
