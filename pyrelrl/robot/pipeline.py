@@ -342,13 +342,16 @@ def train_policy(
 # Evaluation
 
 
-def expert_runs(robot_map: RobotMap, kind: str) -> dict[int, RunResult]:
-    """The planner expert's run of every task of ``kind`` (reference paths)."""
+def expert_runs(
+    robot_map: RobotMap, kind: str, tasks: list[int] | None = None
+) -> dict[int, RunResult]:
+    """The planner expert's run of every task of ``kind`` (or of those in ``tasks``): the
+    reference paths."""
     world = World(robot_map)
     planner = GridPlanner(robot_map)
     out = {}
     for i, task in enumerate(robot_map.tasks):
-        if task.kind != task_kind(kind):
+        if task.kind != task_kind(kind) or (tasks is not None and i not in tasks):
             continue
         ctl = make_driver("planner", robot_map, task, 0, planner)
         out[i] = run_task(world, task, ctl, seed=0, max_steps=MAX_STEPS)
@@ -400,7 +403,7 @@ def evaluate(
     ids = [i for i, task in enumerate(robot_map.tasks) if task.kind == tk]
     if tasks is not None:
         ids = [i for i in ids if i in tasks]
-    experts = experts if experts is not None else expert_runs(robot_map, policy.kind)
+    experts = experts if experts is not None else expert_runs(robot_map, policy.kind, ids)
     world = World(robot_map)
     clf = default_classifier()
     rows, paths = [], {}
