@@ -10,22 +10,19 @@ pygame is imported only when a recording starts; install it with ``pip install p
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Mapping
 
-from pyrelrl.errors import ConfigError
 from pyrelrl.flight.fly import default_max_steps
 from pyrelrl.flight.mission import Mission
 from pyrelrl.flight.navigation import Navigator
 from pyrelrl.flight.pilots import clip_stick
 from pyrelrl.flight.sim import FlightSim
 from pyrelrl.flight.traces import Frame, Trace, TraceHeader
+from pyrelrl.handinput import HandInput
 
 
 class PygameStick:
     """A controller (features -> stick) read from pygame keyboard or joystick events."""
-
-    name = "human-keyboard"
 
     def __init__(
         self,
@@ -36,62 +33,61 @@ class PygameStick:
         show: bool = True,
         on_frame: Callable[[PygameStick], None] | None = None,
     ) -> None:
-        try:
-            import pygame
-        except ImportError as exc:
-            raise ConfigError("recording by hand needs pygame-ce: pip install pygame-ce") from exc
-        self.pg = pygame
-        pygame.init()
-        self.joystick = None
-        if joystick:
-            pygame.joystick.init()
-            if pygame.joystick.get_count() == 0:
-                raise ConfigError("no joystick found")
-            self.joystick = pygame.joystick.Joystick(0)
-            self.name = "human-joystick"
-        self.screen = pygame.display.set_mode((420, 160)) if show else None
-        self.font = pygame.font.Font(None, 22) if show else None
-        self.realtime = realtime
-        self.period = 1.0 / control_hz
+        self.io = HandInput(
+            size=(420, 160),
+            caption="pyrelrl flight: arrows move the stick, space centres it, Esc ends",
+            font_px=22,
+            joystick=joystick,
+            realtime=realtime,
+            control_hz=control_hz,
+            show=show,
+        )
+        self.name = self.io.name
         self.on_frame = on_frame
         self.reset()
 
+    @property
+    def quit(self) -> bool:
+        """The person ended the flight (Escape or the window closed)."""
+        return self.io.quit
+
     def reset(self) -> None:
         self.x, self.y = 0.0, 0.25
-        self.quit = False
-        self._next = time.monotonic()
+        self.io.restart()
 
     def close(self) -> None:
-        self.pg.quit()
+        self.io.close()
+
+    def _centre(self, ev: object) -> None:
+        if getattr(ev, "key", None) == self.io.pg.K_SPACE:
+            self.x, self.y = 0.0, 0.25
 
     def _events(self) -> None:
-        pg = self.pg
-        for ev in pg.event.get():
-            if ev.type == pg.QUIT or (ev.type == pg.KEYDOWN and ev.key == pg.K_ESCAPE):
-                self.quit = True
-            elif ev.type == pg.KEYDOWN and ev.key == pg.K_SPACE:
-                self.x, self.y = 0.0, 0.25
-        if self.joystick is not None:
-            self.x = 0.2 * self.joystick.get_axis(0)
-            self.y = 0.25 + 0.25 * self.joystick.get_axis(1)
+        pg = self.io.pg
+        self.io.poll(self._centre)
+        stick = self.io.joystick
+        if stick is not None:
+            self.x = 0.2 * stick.get_axis(0)
+            self.y = 0.25 + 0.25 * stick.get_axis(1)
             return
         keys = pg.key.get_pressed()
         self.x += 0.01 * (keys[pg.K_RIGHT] - keys[pg.K_LEFT])
         self.y += 0.01 * (keys[pg.K_DOWN] - keys[pg.K_UP])
 
     def _draw(self, f: Mapping[str, float]) -> None:
-        if self.screen is None or self.font is None:
+        if self.io.screen is None:
             return
-        self.screen.fill((20, 20, 30))
-        text = [
-            f"goal {int(f['goal_index']) + 1}  distance {f['distance_ft']:.0f} ft",
-            f"elevation {f['elevation_deg']:+.1f}  orientation {f['orientation_deg']:+.1f}",
-            f"roll {f['roll_deg']:+.1f}  speed {f['airspeed_kt']:.0f} kt",
-            f"stick X {self.x:+.2f}  Y {self.y:.2f}   (Esc ends)",
-        ]
-        for i, line in enumerate(text):
-            self.screen.blit(self.font.render(line, True, (230, 230, 230)), (10, 10 + 30 * i))
-        self.pg.display.flip()
+        self.io.screen.fill((20, 20, 30))
+        self.io.text(
+            [
+                f"goal {int(f['goal_index']) + 1}  distance {f['distance_ft']:.0f} ft",
+                f"elevation {f['elevation_deg']:+.1f}  orientation {f['orientation_deg']:+.1f}",
+                f"roll {f['roll_deg']:+.1f}  speed {f['airspeed_kt']:.0f} kt",
+                f"stick X {self.x:+.2f}  Y {self.y:.2f}   (Esc ends)",
+            ],
+            (10, 10),
+        )
+        self.io.pg.display.flip()
 
     def __call__(self, f: Mapping[str, float]) -> tuple[float, float]:
         self._events()
@@ -99,11 +95,7 @@ class PygameStick:
             self.on_frame(self)
         self.x, self.y = clip_stick(self.x, self.y)
         self._draw(f)
-        if self.realtime:
-            self._next += self.period
-            delay = self._next - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
+        self.io.pace()
         return self.x, self.y
 
 

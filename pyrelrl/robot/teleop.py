@@ -12,10 +12,9 @@ pygame is imported only when a recording starts; install it with ``pip install p
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 
-from pyrelrl.errors import ConfigError
+from pyrelrl.handinput import HandInput
 from pyrelrl.robot.maps import ROBOT_RADIUS, RobotMap
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.sensors import LASER_ANGLES_DEG
@@ -54,47 +53,35 @@ class HandDriver:
         show: bool = True,
         on_frame: Callable[[HandDriver], None] | None = None,
     ) -> None:
-        try:
-            import pygame
-        except ImportError as exc:
-            raise ConfigError("driving by hand needs pygame-ce: pip install pygame-ce") from exc
-        self.pg = pygame
-        pygame.init()
-        self.name = "human-keyboard"
-        self.stick = None
-        if joystick:
-            pygame.joystick.init()
-            if pygame.joystick.get_count() == 0:
-                raise ConfigError("no joystick found")
-            self.stick = pygame.joystick.Joystick(0)
-            self.name = "human-joystick"
         self.map = robot_map
         w, h = robot_map.size
         self.scale = WINDOW_PX / max(w, h)
-        size = (round(w * self.scale), round(h * self.scale) + 24)
-        self.screen = pygame.display.set_mode(size) if show else None
-        if self.screen is not None:
-            pygame.display.set_caption(f"pyrelrl robot: {robot_map.name} (arrows drive, Esc ends)")
-        self.font = pygame.font.Font(None, 20) if show else None
-        self.realtime = realtime
-        self.period = 1.0 / CONTROL_HZ
+        self.io = HandInput(
+            size=(round(w * self.scale), round(h * self.scale) + 24),
+            caption=f"pyrelrl robot: {robot_map.name} (arrows drive, Esc ends)",
+            font_px=20,
+            joystick=joystick,
+            realtime=realtime,
+            control_hz=CONTROL_HZ,
+            show=show,
+        )
+        self.name = self.io.name
         self.on_frame = on_frame
         self.v = self.omega = 0.0
         self.quit = False
-        self._next = time.monotonic()
 
     def close(self) -> None:
         """Close the window."""
-        self.pg.quit()
+        self.io.close()
 
     def _read(self) -> None:
-        pg = self.pg
-        for ev in pg.event.get():
-            if ev.type == pg.QUIT or (ev.type == pg.KEYDOWN and ev.key == pg.K_ESCAPE):
-                self.quit = True
-        if self.stick is not None:
-            self.v, self.omega = axes_to_command(self.stick.get_axis(0), self.stick.get_axis(1))
+        self.io.poll()
+        self.quit = self.quit or self.io.quit
+        stick = self.io.joystick
+        if stick is not None:
+            self.v, self.omega = axes_to_command(stick.get_axis(0), stick.get_axis(1))
             return
+        pg = self.io.pg
         k = pg.key.get_pressed()
         self.v, self.omega = keys_to_command(k[pg.K_UP], k[pg.K_DOWN], k[pg.K_LEFT], k[pg.K_RIGHT])
 
@@ -102,9 +89,9 @@ class HandDriver:
         return round(x * self.scale), round((self.map.size[1] - y) * self.scale)
 
     def _draw(self, obs: Observation) -> None:
-        if self.screen is None or self.font is None:
+        if self.io.screen is None:
             return
-        pg, s = self.pg, self.screen
+        pg, s = self.io.pg, self.io.screen
         s.fill((245, 245, 240))
         for x1, y1, x2, y2 in self.map.walls:
             pg.draw.line(s, (40, 40, 40), self._px(x1, y1), self._px(x2, y2), 3)
@@ -125,7 +112,7 @@ class HandDriver:
         tip = self._px(x + 0.4 * math.cos(th), y + 0.4 * math.sin(th))
         pg.draw.line(s, (10, 10, 60), c, tip, 2)
         line = f"t {obs.time_s:5.1f} s   v {self.v:+.2f} m/s   omega {self.omega:+.2f} rad/s"
-        s.blit(self.font.render(line, True, (20, 20, 20)), (6, s.get_height() - 20))
+        self.io.text([line], (6, s.get_height() - 20), colour=(20, 20, 20))
         pg.display.flip()
 
     def __call__(self, obs: Observation) -> tuple[float, float]:
@@ -133,9 +120,5 @@ class HandDriver:
         if self.on_frame is not None:
             self.on_frame(self)
         self._draw(obs)
-        if self.realtime:
-            self._next += self.period
-            delay = self._next - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
+        self.io.pace()
         return (0.0, 0.0) if self.quit else (self.v, self.omega)
