@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import Term, Var, get_prolog, qualified, t
-from pyrelrl.errors import CheckpointError, InputError
+from pyrelrl.errors import InputError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.krk.board import Board, Move, Position, transform_position
 from pyrelrl.krk.experts import HeuristicExpert, NoisyExpert, OptimalExpert
@@ -30,7 +30,7 @@ from pyrelrl.krk.relational import (
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.krk.traces import TracePly, generate_traces, read_traces
 from pyrelrl.learn import QTable, RQLearning, WatkinsQLambda, episode_rng, episode_seed
-from pyrelrl.learn.checkpoint import load_checkpoint, save_checkpoint
+from pyrelrl.learn.checkpoint import check_resumable, load_checkpoint, save_checkpoint
 from pyrelrl.learn.export import LEARNED_FILE, export_policy
 from pyrelrl.learn.loop import run_episode
 from pyrelrl.paths import domain_dir
@@ -565,12 +565,8 @@ def train_krk(
     rewards = Rewards()
     ck_dir = out / "checkpoints"
     state = load_checkpoint(ck_dir) if resume else None
-    if state is not None and int(state.get("seed", cfg.seed)) != cfg.seed:
-        raise CheckpointError(
-            f"the checkpoint was written by a run with seed {state['seed']}, not {cfg.seed}; "
-            "resume with the same seed or train into a new folder",
-            ck_dir,
-        )
+    if state is not None:
+        check_resumable(state, cfg.seed, {KIND}, ck_dir)
     domain = make_domain(out, fresh=True)
     games = (
         read_trace_games(cfg.trace_files)

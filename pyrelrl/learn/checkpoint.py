@@ -73,3 +73,21 @@ def load_checkpoint(folder: str | Path) -> dict[str, Any] | None:
     if errors:
         raise CheckpointError("no intact checkpoint: " + "; ".join(errors), folder)
     return None
+
+
+def check_resumable(state: dict[str, Any], seed: int, kinds: set[str], folder: str | Path) -> None:
+    """Refuse to mix two runs: a resume must continue the run (seed, kinds) that wrote the
+    checkpoint ``state`` found in ``folder``."""
+    if int(state.get("seed", seed)) != seed:
+        raise CheckpointError(
+            f"the checkpoint was written by a run with seed {state['seed']}, not {seed}; resume "
+            "with the same seed or train into a new folder",
+            folder,
+        )
+    found = set(state.get("tables", {}))
+    if found != kinds:
+        raise CheckpointError(
+            f"the checkpoint holds Q-tables for kinds {sorted(found)}, this run learns "
+            f"{sorted(kinds)}; train into a new folder",
+            folder,
+        )

@@ -13,9 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from pyrelrl.errors import CheckpointError
 from pyrelrl.learn.agents import Agent
-from pyrelrl.learn.checkpoint import load_checkpoint, save_checkpoint
+from pyrelrl.learn.checkpoint import check_resumable, load_checkpoint, save_checkpoint
 from pyrelrl.learn.domain import Domain
 from pyrelrl.learn.loop import EpisodeResult, RelationalEnv, Teacher, run_episode
 from pyrelrl.learn.qtable import QTable
@@ -80,7 +79,7 @@ def train(
     if resume and checkpoint_dir is not None:
         state = load_checkpoint(checkpoint_dir)
         if state is not None:
-            _check_compatible(state, seed, agents, Path(checkpoint_dir))
+            check_resumable(state, seed, set(agents), checkpoint_dir)
             start = _restore(state, domain, agents, out)
     bar = Progress(episodes, label, enabled=progress, start=start)
     recent: list[float] = []
@@ -125,25 +124,6 @@ def _snapshot(
         "learned": learned,
         "history": out.history,
     }
-
-
-def _check_compatible(
-    state: dict[str, Any], seed: int, agents: Mapping[str, Agent], folder: Path
-) -> None:
-    """Refuse to mix two runs: a resume must continue the run that wrote the checkpoint."""
-    if int(state.get("seed", seed)) != seed:
-        raise CheckpointError(
-            f"the checkpoint was written by a run with seed {state['seed']}, not {seed}; resume "
-            "with the same seed or train into a new folder",
-            folder,
-        )
-    kinds = set(state.get("tables", {}))
-    if kinds != set(agents):
-        raise CheckpointError(
-            f"the checkpoint holds Q-tables for kinds {sorted(kinds)}, this run learns "
-            f"{sorted(agents)}; train into a new folder",
-            folder,
-        )
 
 
 def _restore(
