@@ -20,6 +20,7 @@ from pyrelrl.learn import (
     WatkinsQLambda,
     clone,
     explore,
+    prefer_unvisited,
     run_episode,
     seed_q,
     train,
@@ -252,3 +253,17 @@ def test_lwr_regresses_within_an_r_state():
     assert LWRDatabase.from_json(db.to_json(), [1.0, 1.0]).predict(
         rs_a, [1.0, 0.5]
     ) == pytest.approx(pred)
+
+
+def test_prefer_unvisited_drops_only_what_leads_back():
+    back = {"b1", "b2"}
+    app = {1: ["a", "b1"], 2: ["b2"], 3: ["c"]}
+    assert prefer_unvisited(app, back.__contains__) == {1: ["a"], 3: ["c"]}
+    # Nothing fresh at all: keep everything rather than leave the agent without a choice.
+    assert prefer_unvisited({2: ["b1", "b2"]}, back.__contains__) == {2: ["b1", "b2"]}
+
+
+def test_avoid_revisits_needs_an_env_that_can_tell(toy):
+    env = GridEnv()
+    with pytest.raises(TypeError, match="revisits"):
+        run_episode(env, toy, {"nav": RQLearning()}, np.random.default_rng(0), avoid_revisits=True)

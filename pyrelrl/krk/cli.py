@@ -57,6 +57,11 @@ def register(subparsers: Any) -> None:
         help="JSONL trace files (instead of generated expert games)",
     )
     p.add_argument("--algorithm", choices=["qlambda", "q"], default="qlambda")
+    p.add_argument(
+        "--allow-revisits",
+        action="store_true",
+        help="let white move back into a position of the same game (default: avoided)",
+    )
     p.add_argument("--eval-every", type=int, default=0)
     p.add_argument(
         "--checkpoint-every", type=int, default=1000, help="episodes between checkpoints"
@@ -76,6 +81,11 @@ def register(subparsers: Any) -> None:
     p.add_argument("--positions", default="1000", help="'all' or a number K of sampled ones")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--defence", choices=["optimal", "random"], default="optimal")
+    p.add_argument(
+        "--allow-revisits",
+        action="store_true",
+        help="play the bare greedy policy, even back into a position of the same game",
+    )
     p.add_argument("--json", type=Path, default=None)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_eval)
@@ -138,6 +148,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         algorithm=args.algorithm,
         eval_every=args.eval_every,
         checkpoint_every=args.checkpoint_every,
+        avoid_revisits=not args.allow_revisits,
         trace_files=[str(p) for p in args.traces],
     )
     _, _, rep = train_krk(
@@ -177,6 +188,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         seed=args.seed,
         defence=args.defence,
         progress=not args.quiet,
+        avoid_revisits=not args.allow_revisits,
     )
     data = res.to_json()
     data["policy"] = str(folder)

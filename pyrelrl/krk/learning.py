@@ -393,8 +393,13 @@ def evaluate(
     max_moves: int = 50,
     progress: bool = False,
     starts: list[tuple[Position, int]] | None = None,
+    avoid_revisits: bool = True,
 ) -> EvalResult:
-    """Play the greedy policy of ``q`` (uniform among an r-action's moves) from won starts."""
+    """Play the greedy policy of ``q`` (uniform among an r-action's moves) from won starts.
+
+    With ``avoid_revisits`` white never plays a move back into a position of the same game
+    while the applicable r-actions offer another one.
+    """
     t0 = time.perf_counter()
     starts = starts if starts is not None else eval_positions(tb, positions, seed)
     env = KRKEnv(tb, defence=defence, max_moves=max_moves)
@@ -416,6 +421,7 @@ def evaluate(
             episode_rng(seed, j),
             seed=episode_seed(seed, j),
             no_action_reward=0.0,
+            avoid_revisits=avoid_revisits,
         )
         total_w += w
         info = res.info
@@ -457,7 +463,7 @@ def evaluate(
         defence=defence,
         seconds=time.perf_counter() - t0,
         weighted=positions == "all",
-        extra={"games": len(starts)},
+        extra={"games": len(starts), "avoid_revisits": avoid_revisits},
     )
 
 
@@ -496,6 +502,8 @@ class TrainConfig:
     fallback: bool = True
     # Clone every fastest-mating move of each traced position, not only the one played.
     clone_ties: bool = True
+    # Never move back into a position of the same game while another move is on offer.
+    avoid_revisits: bool = True
     trace_files: list[str] = field(default_factory=list)
 
     def schedule(self, episode: int) -> tuple[float, float]:
@@ -635,6 +643,7 @@ def train_krk(
             episode_rng(cfg.seed, ep),
             seed=episode_seed(cfg.seed, ep),
             no_action_reward=rewards.fail,
+            avoid_revisits=cfg.avoid_revisits,
         )
         recent = (recent + [1.0 if res.info.get("mate") else 0.0])[-200:]
         bar.update(1, mate=float(np.mean(recent)))
@@ -673,7 +682,15 @@ def _curve_point(
     episode: int,
     cfg: TrainConfig,
 ) -> dict[str, Any]:
-    r = evaluate(domain, q, tb, starts=starts, seed=cfg.seed + 2, max_moves=cfg.max_moves)
+    r = evaluate(
+        domain,
+        q,
+        tb,
+        starts=starts,
+        seed=cfg.seed + 2,
+        max_moves=cfg.max_moves,
+        avoid_revisits=cfg.avoid_revisits,
+    )
     return {"episode": episode, "mate_rate": r.mate_rate, "ratio": r.mean_moves_ratio}
 
 

@@ -185,11 +185,12 @@ class Rewards:
 
 
 class KRKEnv:
-    """A :class:`~pyrelrl.learn.loop.RelationalEnv` over :class:`KRKGame`.
+    """A :class:`~pyrelrl.learn.loop.RevisitingEnv` over :class:`KRKGame`.
 
     Starts are uniformly drawn won white-to-move positions (or ``starts`` in turn when
     given); black answers by the tablebase (``optimal``) or at random. Every episode's black
-    replies are driven by a generator seeded from the episode seed.
+    replies are driven by a generator seeded from the episode seed. ``revisits`` tells
+    whether a white move leads to a position (black to move) already met in this game.
     """
 
     kinds = (KIND,)
@@ -225,12 +226,22 @@ class KRKEnv:
         if start is None:
             start = self.tb.sample_won_white(rng, self.min_dtm, self.max_dtm)
         pos = self.game.reset(start)
+        self._visited: set[Position] = set()
         return position_term(pos, self.n), {"dtm": self.game.start_dtm}
+
+    def revisits(self, kind: str, action: Any) -> bool:
+        """Whether the white move ``action`` leads to a position met earlier in this game."""
+        pos = self.game.position
+        assert pos is not None
+        return self.game.board.apply(pos, term_move(action)) in self._visited
 
     def step(self, actions: Mapping[str, Any]) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Play white's move and black's answer."""
         move = term_move(actions[KIND])
+        before = self.game.position
         outcome = self.game.play_white(move)
+        assert before is not None
+        self._visited.add(self.game.board.apply(before, move))
         r = self.rewards
         info: dict[str, Any] = {}
         if outcome == ONGOING:

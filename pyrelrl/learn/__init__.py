@@ -6,7 +6,14 @@ from pyrelrl.learn.cloning import CloningReport, Frame, clone
 from pyrelrl.learn.domain import Domain, Induced, RState, Violation
 from pyrelrl.learn.exploration import ExplorationReport, UniformChooser, explore
 from pyrelrl.learn.export import export_policy, load_tables
-from pyrelrl.learn.loop import EpisodeResult, RelationalEnv, Teacher, run_episode
+from pyrelrl.learn.loop import (
+    EpisodeResult,
+    RelationalEnv,
+    RevisitingEnv,
+    Teacher,
+    prefer_unvisited,
+    run_episode,
+)
 from pyrelrl.learn.lwr import LWRDatabase
 from pyrelrl.learn.qtable import QTable
 from pyrelrl.learn.seeding import Transition, seed_q
@@ -25,6 +32,7 @@ __all__ = [
     "RQLearning",
     "RState",
     "RelationalEnv",
+    "RevisitingEnv",
     "Sarsa",
     "Teacher",
     "TrainResult",
@@ -39,6 +47,7 @@ __all__ = [
     "export_policy",
     "load_tables",
     "make_agent",
+    "prefer_unvisited",
     "run_episode",
     "seed_q",
     "train",

@@ -8,7 +8,7 @@ and ``el``, learned as separate problems on the same flights).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -32,6 +32,18 @@ class RelationalEnv(Protocol):
     ) -> tuple[Any, float | Mapping[str, float], bool, bool, dict[str, Any]]:
         """Apply one primitive action per kind; return (state, reward, terminated, truncated,
         info). The reward may be one number for all kinds or one per kind."""
+        ...
+
+
+class RevisitingEnv(RelationalEnv, Protocol):
+    """An environment that can tell whether an action leads back to a state of this episode.
+
+    Deterministic domains where looping is the typical failure (a KRK rook shuttling between
+    two checks) implement it; :func:`run_episode` uses it with ``avoid_revisits``.
+    """
+
+    def revisits(self, kind: str, action: Any) -> bool:
+        """Whether ``action`` (for ``kind``) leads to a state already met in this episode."""
         ...
 
 
@@ -64,6 +76,21 @@ def choose_instance(actions: list[Any], rng: np.random.Generator) -> Any:
     return actions[0] if len(actions) == 1 else actions[int(rng.integers(len(actions)))]
 
 
+def prefer_unvisited(
+    app: dict[int, list[Any]], revisits: Callable[[Any], bool]
+) -> dict[int, list[Any]]:
+    """``app`` without the instances that lead back, and without r-actions left empty.
+
+    When every instance leads back nothing is dropped: looping is better than stopping.
+    """
+    kept = {}
+    for rid, instances in app.items():
+        fresh = [a for a in instances if not revisits(a)]
+        if fresh:
+            kept[rid] = fresh
+    return kept or app
+
+
 def run_episode(
     env: RelationalEnv,
     domain: Domain,
@@ -75,13 +102,19 @@ def run_episode(
     max_steps: int = 100_000,
     teacher: Teacher | None = None,
     provenance: str = "",
+    avoid_revisits: bool = False,
 ) -> EpisodeResult:
     """Play one episode with one agent per kind; learn when the agents' ``learning`` is on.
 
     When a kind has no applicable r-action the teacher (if any) is asked and a new r-action
     is induced from the answer; without a teacher, or without an answer, that kind receives
     ``no_action_reward`` and the episode ends (the chapter's -10).
+
+    With ``avoid_revisits`` (the env must be a :class:`RevisitingEnv`) the agent chooses only
+    among instances that do not lead back to a state of this episode, while there are any.
     """
+    if avoid_revisits and not callable(getattr(env, "revisits", None)):
+        raise TypeError(f"avoid_revisits needs an env with revisits(), not {type(env).__name__}")
     kinds = tuple(agents)
     out = EpisodeResult(
         reward=dict.fromkeys(kinds, 0.0),
@@ -93,6 +126,8 @@ def run_episode(
     views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
     for k in kinds:
         views[k] = _view(domain, k, state, teacher, out, provenance, 0)
+        if avoid_revisits:
+            views[k] = _unvisited(env, k, views[k])
         s, app = views[k]
         chosen[k] = agents[k].start(s, sorted(app), rng) if app else None
     if any(a is None for a in chosen.values()):
@@ -114,6 +149,8 @@ def run_episode(
         if not terminated:
             for k in kinds:
                 next_views[k] = _view(domain, k, state, teacher, out, provenance, out.steps)
+                if avoid_revisits:
+                    next_views[k] = _unvisited(env, k, next_views[k])
         stuck = [k for k in kinds if not terminated and not next_views[k][1]]
         for k in kinds:
             r = float(rewards[k])
@@ -140,6 +177,13 @@ def run_episode(
             out.info = info
             return out
         views = next_views
+
+
+def _unvisited(
+    env: Any, kind: str, view: tuple[RState, dict[int, list[Any]]]
+) -> tuple[RState, dict[int, list[Any]]]:
+    s, app = view
+    return s, prefer_unvisited(app, lambda a: env.revisits(kind, a))
 
 
 def _view(

@@ -66,7 +66,7 @@ from pyrelrl.robot.relational import (
     trace_states,
     transitions,
 )
-from pyrelrl.robot.run import RunResult, run_task
+from pyrelrl.robot.run import RunResult, leader_route_score, run_task
 from pyrelrl.robot.traces import Trace, read_trace, record_task, write_trace
 from pyrelrl.robot.world import DISCRETE_COMMANDS, World
 
@@ -460,6 +460,8 @@ def run_experiments(
             exp = expert_runs(m, kind)
             erows = [_row(i, r) for i, r in sorted(exp.items())]
             expert_summary.append({"map": name, "task": kind, "mode": "expert", **_summary(erows)})
+            if task_kind(kind) == "follow":
+                expert_summary.append(_leader_route_summary(m, kind, sorted(exp)))
             entry: dict[str, Any] = {"expert": {i: r.path.tolist() for i, r in exp.items()}}
             for mode in ("discrete", "continuous"):
                 res = evaluate(pol, m, mode, experts=exp, keep_paths=True)
@@ -480,6 +482,21 @@ def run_experiments(
     if plots:
         plot_paths(out, all_paths)
     return summary
+
+
+def _leader_route_summary(robot_map: RobotMap, kind: str, ids: list[int]) -> dict[str, Any]:
+    """The follow tasks' floor: the leader's own route driven at its pace."""
+    scores = [leader_route_score(robot_map, robot_map.tasks[i]) for i in ids]
+    return {
+        "map": robot_map.name,
+        "task": task_kind(kind),
+        "mode": "leader route",
+        "runs": len(ids),
+        "success_rate": None,
+        "path_error": 0.0,
+        "proximity_penalty": float(np.mean([p for p, _ in scores])),
+        "time_s": round(float(np.mean([t for _, t in scores])), 2),
+    }
 
 
 def _averages(results: list[dict[str, Any]]) -> dict[str, Any]:
@@ -507,7 +524,7 @@ def summary_table(results: list[dict[str, Any]], experts: list[dict[str, Any]]) 
     for r in sorted(experts + results, key=lambda r: (r["map"], r["task"], r["mode"])):
         lines.append(
             f"| {r['map']} | {r['task']} | {r['mode']} | {r['runs']} | "
-            f"{r['success_rate']:.0%} | {fmt(r['path_error'], '.4f')} | "
+            f"{fmt(r['success_rate'], '.0%')} | {fmt(r['path_error'], '.4f')} | "
             f"{fmt(r['proximity_penalty'], '.1f')} | {fmt(r['time_s'], '.1f')} |"
         )
     return "\n".join(lines)

@@ -8,12 +8,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pyrelrl.robot.maps import Task
-from pyrelrl.robot.metrics import path_error, proximity_penalty
+from pyrelrl.robot.maps import RobotMap, Task
+from pyrelrl.robot.metrics import path_error, proximity_penalty, resample
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import PlaceClassifier
 from pyrelrl.robot.planner import GridPlanner
-from pyrelrl.robot.world import World
+from pyrelrl.robot.world import CONTROL_HZ, LEADER_SPEED, World
 
 GOAL_RADIUS = 0.5
 FOLLOW_LOST_M = 2.5  # follow fails once the leader is farther than this (after the grace period)
@@ -60,6 +60,21 @@ def reference_path(world: World, task: Task, planner: GridPlanner | None = None)
     planner = planner or GridPlanner(world.map)
     p = planner.plan(task.start[:2], task.goal)
     return np.asarray(p if p else [task.start[:2], task.goal], dtype=float)
+
+
+def leader_route_score(robot_map: RobotMap, task: Task) -> tuple[float, float]:
+    """(proximity penalty, time in s) of a robot centre driven exactly along the leader's
+    route at the leader's speed, one sample per control step.
+
+    A follower that keeps to the route and the pace cannot score much better: in a corridor
+    every step on the route costs what it costs the leader.
+    """
+    assert task.leader is not None
+    route = np.asarray(task.leader, dtype=float)
+    length = float(np.hypot(*np.diff(route, axis=0).T).sum())
+    steps = max(1, round(length / LEADER_SPEED * CONTROL_HZ))
+    clear = robot_map.clearance(resample(route, steps + 1)[1:])
+    return float(sum(proximity_penalty(float(c)) for c in clear)), steps / CONTROL_HZ
 
 
 def run_task(

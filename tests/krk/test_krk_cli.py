@@ -160,3 +160,40 @@ def test_demo_runs_and_reports(tmp_path):
     assert [r["size"] for r in res["eval"]] == [8, 10]
     assert res["eval"][0]["mate_rate"] > 0.8
     assert (tmp_path / "demo.json").is_file() and (tmp_path / "policy.pl").is_file()
+
+
+def test_env_knows_which_moves_lead_back():
+    from pyrelrl.krk.board import Move, Position
+    from pyrelrl.krk.relational import KIND, KRKEnv, move_term
+
+    tb = Tablebase.load_or_build(8)
+    b = tb.board
+    env = KRKEnv(tb)
+    start = Position(b.parse("c3"), b.parse("h2"), b.parse("e6"), "w")
+    env.next_start = start
+    env.reset(seed=0)
+    there = move_term(Move("king", b.parse("c3"), b.parse("d3")))
+    assert not env.revisits(KIND, there)
+    env.step({KIND: there})
+    # Back in the start position, the same move would repeat the game's first position.
+    env.game.position = start
+    assert env.revisits(KIND, there)
+    assert not env.revisits(KIND, move_term(Move("king", b.parse("c3"), b.parse("c4"))))
+    env.reset(seed=1)  # a new game forgets the old one
+    env.game.position = start
+    assert not env.revisits(KIND, there)
+
+
+def test_avoiding_revisits_breaks_the_shipped_policys_loops(tmp_path):
+    """On 10x10 the bare greedy policy loops in aliased r-states; never moving back into a
+    position of the same game, while another move is on offer, turns those games into mates."""
+    from pyrelrl.krk.learning import load_policy
+
+    d, q = load_policy(POLICY)
+    tb = Tablebase.load_or_build(10)
+    bare = evaluate(d, q, tb, positions=150, seed=11, avoid_revisits=False)
+    fresh = evaluate(d, q, tb, positions=150, seed=11)
+    assert fresh.extra["avoid_revisits"] and not bare.extra["avoid_revisits"]
+    assert bare.timeouts > 0
+    assert fresh.timeouts < bare.timeouts and fresh.mate_rate > bare.mate_rate
+    assert fresh.draws == 0

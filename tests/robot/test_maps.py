@@ -114,3 +114,14 @@ def test_toml_syntax_error_names_the_line(tmp_path):
     with pytest.raises(ConfigError) as info:
         load_map(bad)
     assert info.value.line == 2 and str(info.value).startswith(f"{bad}:2:")
+
+
+def test_leader_route_score_drives_the_route_at_the_leaders_pace(tmp_path: Path) -> None:
+    from pyrelrl.robot.run import leader_route_score
+
+    m = load_map(write(tmp_path, GOOD))
+    penalty, time_s = leader_route_score(m, m.tasks[1])
+    assert time_s == pytest.approx(2.5 / 0.3, abs=0.1)  # 2.5 m at 0.3 m/s, 10 samples per s
+    steps = round(time_s * 10)
+    # 1.95 m from the long walls (-1 a step), within 1 m of the door posts near x = 3 (-3).
+    assert -3 * steps < penalty < -steps
