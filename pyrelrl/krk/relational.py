@@ -214,6 +214,7 @@ class KRKEnv:
         self.next_start: Position | None = None
         self.min_dtm = min_dtm
         self.max_dtm = max_dtm
+        self._visited: set[Position] = set()  # positions (black to move) of this game
 
     def reset(self, *, seed: int | None = None) -> tuple[Any, dict[str, Any]]:
         """Start an episode; returns (state term, info)."""
@@ -226,7 +227,7 @@ class KRKEnv:
         if start is None:
             start = self.tb.sample_won_white(rng, self.min_dtm, self.max_dtm)
         pos = self.game.reset(start)
-        self._visited: set[Position] = set()
+        self._visited = set()
         return position_term(pos, self.n), {"dtm": self.game.start_dtm}
 
     def revisits(self, kind: str, action: Any) -> bool:

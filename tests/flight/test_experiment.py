@@ -18,18 +18,7 @@ from pyrelrl.flight.experiment import (
     run_experiment,
 )
 from pyrelrl.flight.mission import load_mission
-
-MISSION = """name = "short"
-window_ft = 100
-[start]
-altitude_ft = 5000
-speed_kt = 180
-heading_deg = 0
-[[waypoint]]
-north_ft = 4000
-east_ft = 300
-altitude_ft = 5050
-"""
+from tests.domain_runs import FLIGHT_MISSION as MISSION
 
 
 def config_text(**over: str) -> str:
