@@ -13,6 +13,7 @@
             clause_text/3,              % +Domain, +Clause, -Text
             policy_facts_text/3,        % +Domain, +Entries, -Text
             best_action/5,              % +Domain, +Kind, +State, -Id, -Actions
+            best_fresh_action/6,        % +Domain, +Kind, +State, +Visited, -Id, -Actions
             check_domain/2              % +Domain, -Problems
           ]).
 
@@ -42,7 +43,7 @@ policies (q/3, best_r_action/2) are keyed by r-state, so kinds exported together
 different feature sets (pyrelrl's export checks this).
 */
 
-:- use_module(library(apply), [maplist/3, maplist/2, include/3, foldl/4]).
+:- use_module(library(apply), [maplist/3, maplist/2, include/3, exclude/3, foldl/4]).
 :- use_module(library(lists), [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2]).
 :- use_module(library(ordsets), [ord_subset/2]).
 :- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3]).
@@ -548,6 +549,35 @@ policy_facts_text(M, Entries, Text) :-
 
 best_action(M, K, S, Id, Actions) :-
     rstate_and_actions(M, K, S, RS, App),
+    best_scored(M, RS, App, Id, Actions).
+
+%!  best_fresh_action(+Domain, +Kind, +State, +Visited, -Id, -Actions) is semidet.
+%
+%   As best_action/5 for a player who never goes back to a state of the same episode
+%   (what `run_episode(..., avoid_revisits=True)` does in Python): the instantiations whose
+%   successor state, by the domain's transition/4, is in the list Visited are left out, and
+%   so are the r-actions left without one. When every instantiation leads into Visited the
+%   answer is best_action/5's. For kinds with transition/4 (those with postconditions).
+
+best_fresh_action(M, K, S, Visited, Id, Actions) :-
+    rstate_and_actions(M, K, S, RS, App),
+    findall(I-Fresh,
+            ( member(I-As, App),
+              exclude(leads_into(M, K, S, Visited), As, Fresh),
+              Fresh \== []
+            ),
+            FreshApp),
+    (   FreshApp == []
+    ->  best_scored(M, RS, App, Id, Actions)
+    ;   best_scored(M, RS, FreshApp, Id, Actions)
+    ).
+
+leads_into(M, K, S, Visited, A) :-
+    M:transition(K, S, A, S2),
+    memberchk(S2, Visited),
+    !.
+
+best_scored(M, RS, App, Id, Actions) :-
     findall(Q-I-As,
             ( member(I-As, App),
               (   current_predicate(M:q/3), M:q(RS, I, Q0)

@@ -275,3 +275,48 @@ def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
     best = {move_term(m) for m in tb5.best_white_moves(pos)}
     tops = [i for i, ms in app.items() if i < 900001 and set(ms) <= best]
     assert tops and all(one[rs, i] == pytest.approx(-10.0) for i in tops)
+
+
+def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
+    """relrl:best_fresh_action/6 is the Prolog side of avoid_revisits: with the successors
+    of the best r-action's moves visited, it answers what Python's rule keeps and ranks
+    first."""
+    from pyrelrl.krk.learning import load_policy
+    from pyrelrl.learn import prefer_unvisited
+    from pyrelrl.paths import domain_dir
+
+    folder = domain_dir("krk") / "policies" / "default"
+    d, q = load_policy(folder)
+    d.prolog.consult(folder / "policy.pl")
+    tb = Tablebase.load_or_build(8)
+    board = tb.board
+    rng = np.random.default_rng(6)
+    checked = 0
+    while checked < 5:
+        pos = tb.sample_won_white(rng)
+        s = position_term(pos, 8)
+        rs, app = d.rstate_and_actions(KIND, s)
+        if len(app) < 2:
+            continue
+
+        best = _best_fresh(d, s, [])["Id"]
+        assert q[rs, best] == max(q[rs, i] for i in app)
+        after = {board.apply(pos, term_move(m)) for m in app[best]}
+        second = _best_fresh(d, s, [position_term(p, 8) for p in after])
+        kept = prefer_unvisited(app, lambda m, pos=pos, after=after: _leads(board, pos, m, after))
+        assert best not in kept and second["Id"] in kept
+        assert q[rs, second["Id"]] == max(q[rs, i] for i in kept)
+        assert sorted(map(str, second["Ms"])) == sorted(map(str, kept[second["Id"]]))
+        # Every successor visited: nothing fresh anywhere, so the plain best action.
+        every = [position_term(board.apply(pos, m), 8) for m in board.white_moves(pos)]
+        assert _best_fresh(d, s, every)["Id"] == best
+        checked += 1
+
+
+def _best_fresh(d: KRKDomain, s: Term, visited: list[Term]) -> dict:
+    goal = t("best_fresh_action", "krk", KIND, s, visited, Var("Id"), Var("Ms"))
+    return d.prolog.query_once(goal, module="relrl")
+
+
+def _leads(board: Board, pos: Position, move: Term, into: set[Position]) -> bool:
+    return board.apply(pos, term_move(move)) in into
