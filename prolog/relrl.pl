@@ -206,7 +206,9 @@ compile_kind(M, K, Gen) :-
     ),
     assertz(compiled_gen_(M, K, Gen)).
 
-compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body) :-
+compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body0) :-
+    % clause/2 may return the whole body as M:Body (a clause asserted from another context).
+    strip_module_of(Body0, M, Body),
     conj_list(Body, Goals),
     (   integer(Id),
         var(S),
@@ -481,7 +483,8 @@ add_combo_actions(M, K, As, Atoms, Acc0, Acc) :-
 add_combo_action(M, K, Atoms, A, Acc0, Acc) :-
     maplist(pre_goal(S), Atoms, Pre),
     list_conj(Pre, Body),
-    (   clause(M:r_action(_, K, S0, A0), Body0),
+    (   clause(M:r_action(_, K, S0, A0), Body00),
+        strip_module_of(Body00, M, Body0),
         A0 =@= A,
         (S0-Body0) =@= (S-Body)
     ->  Acc = Acc0

@@ -414,7 +414,10 @@ ensure_index :-
     once(clause_count(C)),
     (   index_size(C) -> true ; reindex ).
 
-index_clause(Id, S1, A, S2, Body) :-
+index_clause(Id, S1, A, S2, Body0) :-
+    % clause/2 returns the body as krk:Body when the clause came from another context (a
+    % fallback file consulted into user, then a second training run in the same process).
+    (   nonvar(Body0), Body0 = krk:Body -> true ; Body = Body0 ),
     (   A = move(P, _, _), atom(P),
         conj_list(Body, Goals),
         split_goals(Goals, S1, S2, A, Pre, Post),

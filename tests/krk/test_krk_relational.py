@@ -320,3 +320,27 @@ def _best_fresh(d: KRKDomain, s: Term, visited: list[Term]) -> dict:
 
 def _leads(board: Board, pos: Position, move: Term, into: set[Position]) -> bool:
     return board.apply(pos, term_move(move)) in into
+
+
+def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_path, tb5):
+    """Cloning into a fresh domain after an earlier run (fallback consulted) in the same
+    Prolog engine: every induced r-action still goes to the signature index. Before, the
+    second run's clause bodies came back module-qualified, nothing was indexed and cloning
+    and play ran 3-7 times slower."""
+    from pyrelrl.krk.learning import expert_traces, make_domain
+
+    def count(d: KRKDomain, name: str, arity: int) -> int:
+        head = Term(name, *[Var(f"_{i}") for i in range(arity)])
+        res = d.prolog.query_once(
+            t("predicate_property", qualified("krk", head), t("number_of_clauses", Var("N")))
+        )
+        return res["N"] if res else 0
+
+    for run in range(2):
+        d = make_domain(tmp_path / f"run{run}", fresh=True, prolog=prolog)
+        st = clone_games(d, expert_traces(tb5, 3, run), "traces")
+        d.consult_extra(fallback_path())
+        assert st.induced > 0
+        assert count(d, "r_sig", 5) == st.induced
+        assert count(d, "generic_r_action", 1) == 2  # r-action 0 of the rules, the fallback
+    d.reset_learned()
