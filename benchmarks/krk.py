@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -102,6 +103,22 @@ def plot(
     atomic_savefig(fig, path, dpi=110)
 
 
+SIZES = range(5, 13)
+
+
+def transfer_table(
+    domain: Any, q: Any, tb8: Tablebase, positions: int, seed: int
+) -> list[dict[str, Any]]:
+    """The policy, learned on 8x8, on every board size 5..12 without relearning."""
+    rows = []
+    for n in SIZES:
+        tb = tb8 if n == 8 else Tablebase.load_or_build(n)
+        r = evaluate(domain, q, tb, positions=positions, seed=seed)
+        rows.append(r.to_json())
+        print(f"{n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}", flush=True)
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--episodes", type=int, default=3000)
@@ -111,6 +128,11 @@ def main() -> None:
     ap.add_argument("--eval-positions", type=int, default=300)
     ap.add_argument("--transfer-positions", type=int, default=500)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--extra-seeds",
+        default="1,2",
+        help="training seeds whose transfer tables are reported too ('' for none)",
+    )
     ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
     ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
     ap.add_argument("--plot-only", action="store_true", help="redraw the PNG from --out")
@@ -135,12 +157,14 @@ def main() -> None:
     )
     domain, q, rep = train_krk(cfg, args.policy_dir, tb=tb8, log=print)
     rel_curve = rep.curve
-    transfer = []
-    for n in range(5, 13):
-        tb = tb8 if n == 8 else Tablebase.load_or_build(n)
-        r = evaluate(domain, q, tb, positions=args.transfer_positions, seed=args.seed + 11)
-        transfer.append(r.to_json())
-        print(f"{n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}", flush=True)
+    transfer = transfer_table(domain, q, tb8, args.transfer_positions, args.seed + 11)
+    # The larger boards move by several points with the training seed alone.
+    by_seed = {str(args.seed): [r["mate_rate"] for r in transfer]}
+    for extra in [int(x) for x in args.extra_seeds.split(",") if x.strip()]:
+        cfg_x = replace(cfg, seed=extra, eval_every=0)
+        d_x, q_x, _ = train_krk(cfg_x, args.policy_dir / f"seed{extra}", tb=tb8, progress=False)
+        rows = transfer_table(d_x, q_x, tb8, args.transfer_positions, args.seed + 11)
+        by_seed[str(extra)] = [r["mate_rate"] for r in rows]
     cost = bridge_cost(domain, tb8)
     starts = eval_positions(tb8, args.eval_positions, args.seed + 1)
     flat, flat_s = flat_curve(
@@ -173,6 +197,9 @@ def main() -> None:
             "factor_is_lower_bound": flat90 is None,
         },
         "transfer": transfer,
+        "transfer_sizes": list(SIZES),
+        "transfer_mate_rate_by_training_seed": by_seed,
+        "transfer_worst_seed": [min(col) for col in zip(*by_seed.values(), strict=True)],
         "bridge": cost,
         "targets": {
             "mate_rate_8x8": 1.0,
