@@ -415,8 +415,8 @@ ensure_index :-
     (   index_size(C) -> true ; reindex ).
 
 index_clause(Id, S1, A, S2, Body0) :-
-    % clause/2 returns the body as krk:Body when the clause came from another context (a
-    % fallback file consulted into user, then a second training run in the same process).
+    % clause/2 can return the body as krk:Body (a clause asserted from another context, as
+    % in a second training run in the same process); the index needs the plain goals.
     (   nonvar(Body0), Body0 = krk:Body -> true ; Body = Body0 ),
     (   A = move(P, _, _), atom(P),
         conj_list(Body, Goals),
