@@ -207,7 +207,8 @@ compile_kind(M, K, Gen) :-
     assertz(compiled_gen_(M, K, Gen)).
 
 compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body0) :-
-    % clause/2 may return the whole body as M:Body (a clause asserted from another context).
+    % clause/2 returns M:Body for every clause once one has another body module (a file of
+    % r-actions written as M:Head :- M:Goal from another module).
     strip_module_of(Body0, M, Body),
     conj_list(Body, Goals),
     (   integer(Id),

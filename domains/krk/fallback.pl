@@ -11,7 +11,11 @@
 :- multifile krk:r_action/4, krk:r_action/5.
 :- dynamic krk:r_action/4, krk:r_action/5.
 
-krk:r_action(900001, krk, S1, Move, S2) :-
-    krk:fallback_class(S1, Class),
-    krk:transition(krk, S1, Move, S2),
-    krk:fallback_fits(Class, S1, Move, S2).
+%  The clause is compiled in module krk (krk:(Head :- Body)), not in the loading context:
+%  one r_action clause with another body module makes SWI-Prolog report every later one as
+%  krk:Body, which the signature index then no longer recognises.
+
+krk:(r_action(900001, krk, S1, Move, S2) :-
+        fallback_class(S1, Class),
+        transition(krk, S1, Move, S2),
+        fallback_fits(Class, S1, Move, S2)).

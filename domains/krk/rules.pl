@@ -415,8 +415,8 @@ ensure_index :-
     (   index_size(C) -> true ; reindex ).
 
 index_clause(Id, S1, A, S2, Body0) :-
-    % clause/2 can return the body as krk:Body (a clause asserted from another context, as
-    % in a second training run in the same process); the index needs the plain goals.
+    % clause/2 returns krk:Body for every clause once some r_action clause has another body
+    % module (an extra r-action file written as krk:Head :- krk:Goal); index the plain goals.
     (   nonvar(Body0), Body0 = krk:Body -> true ; Body = Body0 ),
     (   A = move(P, _, _), atom(P),
         conj_list(Body, Goals),

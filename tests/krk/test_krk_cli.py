@@ -15,7 +15,14 @@ import pytest
 
 from pyrelrl.errors import CheckpointError, InputError, TraceError
 from pyrelrl.krk import cli
-from pyrelrl.krk.learning import FlatQ, TrainConfig, evaluate, read_trace_games, train_krk
+from pyrelrl.krk.learning import (
+    FlatQ,
+    TrainConfig,
+    evaluate,
+    fallback_path,
+    read_trace_games,
+    train_krk,
+)
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.paths import domain_dir, prolog_dir
 
@@ -145,6 +152,28 @@ def test_plain_swipl_query_on_rules_and_policy():
     ident, moves = res.stdout.strip().split(" ", 1)
     assert int(ident) >= 0
     assert moves.startswith("[move(")
+
+
+def test_fallback_keeps_later_r_action_bodies_plain():
+    """A clean swipl: an r-action asserted after fallback.pl is loaded reads back with a
+    plain body, which the signature index needs (not krk:Body)."""
+    swipl = shutil.which("swipl")
+    if swipl is None:
+        pytest.skip("swipl not on PATH (run through scripts/run)")
+    goal = (
+        "krk:assertz((r_action(7, krk, S, M, S2) :- bk_edge(S, corner), "
+        "transition(krk, S, M, S2))), "
+        "clause(krk:r_action(7, krk, _, _, _), B), functor(B, N, A), format('~w/~w~n', [N, A])"
+    )
+    files = [prolog_dir() / "relrl.pl", domain_dir("krk") / "rules.pl", fallback_path()]
+    res = subprocess.run(
+        [swipl, "-g", goal, "-t", "halt", *map(str, files)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip() == ",/2"
 
 
 def test_readme_documents_repl():

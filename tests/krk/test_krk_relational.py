@@ -323,10 +323,12 @@ def _leads(board: Board, pos: Position, move: Term, into: set[Position]) -> bool
 
 
 def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_path, tb5):
-    """Cloning into a fresh domain after an earlier run (fallback consulted) in the same
-    Prolog engine: every induced r-action still goes to the signature index. Before, the
-    second run's clause bodies came back module-qualified, nothing was indexed and cloning
-    and play ran 3-7 times slower."""
+    """Cloning into a fresh domain after an earlier run in the same Prolog engine: every
+    induced r-action still goes to the signature index. One r_action clause with another
+    body module (the fallback file used to be one) makes SWI-Prolog report every later body
+    as krk:Body; the index used to miss them all, and cloning and play ran 3-7 times slower.
+    That the fallback itself keeps bodies plain is tested in a clean swipl (test_krk_cli).
+    """
     from pyrelrl.krk.learning import expert_traces, make_domain
 
     def count(d: KRKDomain, name: str, arity: int) -> int:
@@ -336,11 +338,27 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
         )
         return res["N"] if res else 0
 
+    def qualified_body(d: KRKDomain, rid: int) -> bool:
+        head = t("r_action", rid, KIND, Var("S"), Var("M"), Var("S2"))
+        res = d.prolog.query_once(t("clause", qualified("krk", head), Var("B")))
+        body = res["B"]
+        return isinstance(body, Term) and body.name == ":" and body.arity == 2
+
+    # An extra r-action file in the old style: head and goals qualified from module user.
+    extra = tmp_path / "extra.pl"
+    extra.write_text(
+        ":- multifile krk:r_action/5.\n:- dynamic krk:r_action/5.\n"
+        "krk:r_action(900002, krk, S1, M, S2) :- krk:transition(krk, S1, M, S2), "
+        "krk:outcome(S1, S2, mate).\n"
+    )
     for run in range(2):
         d = make_domain(tmp_path / f"run{run}", fresh=True, prolog=prolog)
         st = clone_games(d, expert_traces(tb5, 3, run), "traces")
         d.consult_extra(fallback_path())
         assert st.induced > 0
+        if run == 1:  # after the old-style file: krk:Body from then on (the engine is shared)
+            assert qualified_body(d, 1)
         assert count(d, "r_sig", 5) == st.induced
         assert count(d, "generic_r_action", 1) == 2  # r-action 0 of the rules, the fallback
+        d.consult_extra(extra)
     d.reset_learned()
