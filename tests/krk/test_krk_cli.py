@@ -126,10 +126,20 @@ def test_eval_json_fields(tmp_path):
         run("krk", "eval", "--policy", str(POLICY), "--positions", "lots", "--quiet")
 
 
-def test_plain_swipl_query_on_rules_and_policy():
+def run_swipl(goal: str, files: list[Path]) -> subprocess.CompletedProcess[str]:
+    """``swipl -g goal -t halt files...`` (skips the test when swipl is not on PATH)."""
     swipl = shutil.which("swipl")
     if swipl is None:
         pytest.skip("swipl not on PATH (run through scripts/run)")
+    return subprocess.run(
+        [swipl, "-g", goal, "-t", "halt", *map(str, files)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+def test_plain_swipl_query_on_rules_and_policy():
     goal = (
         "S = krk(8, sq(4,5), sq(0,0), sq(4,7)), "
         "relrl:best_action(krk, krk, S, Id, Moves), "
@@ -142,12 +152,7 @@ def test_plain_swipl_query_on_rules_and_policy():
         POLICY / "policy.pl",
         domain_dir("krk") / "fallback.pl",
     ]
-    res = subprocess.run(
-        [swipl, "-g", goal, "-t", "halt", *map(str, files)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    res = run_swipl(goal, files)
     assert res.returncode == 0, res.stderr
     ident, moves = res.stdout.strip().split(" ", 1)
     assert int(ident) >= 0
@@ -157,20 +162,13 @@ def test_plain_swipl_query_on_rules_and_policy():
 def test_fallback_keeps_later_r_action_bodies_plain():
     """A clean swipl: an r-action asserted after fallback.pl is loaded reads back with a
     plain body, which the signature index needs (not krk:Body)."""
-    swipl = shutil.which("swipl")
-    if swipl is None:
-        pytest.skip("swipl not on PATH (run through scripts/run)")
     goal = (
         "krk:assertz((r_action(7, krk, S, M, S2) :- bk_edge(S, corner), "
         "transition(krk, S, M, S2))), "
         "clause(krk:r_action(7, krk, _, _, _), B), functor(B, N, A), format('~w/~w~n', [N, A])"
     )
-    files = [prolog_dir() / "relrl.pl", domain_dir("krk") / "rules.pl", fallback_path()]
-    res = subprocess.run(
-        [swipl, "-g", goal, "-t", "halt", *map(str, files)],
-        capture_output=True,
-        text=True,
-        timeout=120,
+    res = run_swipl(
+        goal, [prolog_dir() / "relrl.pl", domain_dir("krk") / "rules.pl", fallback_path()]
     )
     assert res.returncode == 0, res.stderr
     assert res.stdout.strip() == ",/2"
