@@ -14,6 +14,7 @@
             policy_facts_text/3,        % +Domain, +Entries, -Text
             best_action/5,              % +Domain, +Kind, +State, -Id, -Actions
             best_fresh_action/6,        % +Domain, +Kind, +State, +Visited, -Id, -Actions
+            last_resorts/2,             % +Domain, -Ids
             check_domain/2              % +Domain, -Problems
           ]).
 
@@ -30,7 +31,9 @@ A *domain* is a module (a `rules.pl` file) that declares, for each learning prob
   - action_value(Kind, Action): the generalized actions (for the all-r-actions generator);
   - feature_value(Name, Value): the possible values of a feature (for the generator);
   - generalize(Kind, Action, General) (optional): the generalized form of a primitive
-    action; the default is the action itself.
+    action; the default is the action itself;
+  - last_resort(Id) (optional): r-action Id is offered only when no other r-action is
+    (best_action/5, best_fresh_action/6; pyrelrl's `offered`).
 
 r-actions are clauses of the domain's dynamic, multifile predicates
 
@@ -549,10 +552,13 @@ policy_facts_text(M, Entries, Text) :-
 %!  best_action(+Domain, +Kind, +State, -Id, -Actions) is semidet.
 %
 %   The policy's choice in State: the applicable r-action with the highest exported
-%   Q-value for the r-state of State, with its ground instantiations.
+%   Q-value for the r-state of State, with its ground instantiations. Last-resort
+%   r-actions (last_resort/1) count only when no other r-action applies.
 
 best_action(M, K, S, Id, Actions) :-
-    rstate_and_actions(M, K, S, RS, App),
+    rstate_and_actions(M, K, S, RS, App0),
+    last_resorts(M, Last),
+    without_last_resorts(Last, App0, App),
     best_scored(M, RS, App, Id, Actions).
 
 %!  best_fresh_action(+Domain, +Kind, +State, +Visited, -Id, -Actions) is semidet.
@@ -560,8 +566,9 @@ best_action(M, K, S, Id, Actions) :-
 %   As best_action/5 for a player who never goes back to a state of the same episode
 %   (what `run_episode(..., avoid_revisits=True)` does in Python): the instantiations whose
 %   successor state, by the domain's transition/4, is in the list Visited are left out, and
-%   so are the r-actions left without one. When every instantiation leads into Visited the
-%   answer is best_action/5's. For kinds with transition/4 (those with postconditions).
+%   so are the r-actions left without one. A last-resort r-action counts only when no other
+%   has an instantiation left. When every instantiation leads into Visited the answer is
+%   best_action/5's. For kinds with transition/4 (those with postconditions).
 
 best_fresh_action(M, K, S, Visited, Id, Actions) :-
     rstate_and_actions(M, K, S, RS, App),
@@ -570,11 +577,34 @@ best_fresh_action(M, K, S, Visited, Id, Actions) :-
               exclude(leads_into(M, K, S, Visited), As, Fresh),
               Fresh \== []
             ),
-            FreshApp),
-    (   FreshApp == []
-    ->  best_scored(M, RS, App, Id, Actions)
-    ;   best_scored(M, RS, FreshApp, Id, Actions)
+            FreshApp0),
+    last_resorts(M, Last),
+    (   FreshApp0 == []
+    ->  without_last_resorts(Last, App, Offered)
+    ;   without_last_resorts(Last, FreshApp0, Offered)
+    ),
+    best_scored(M, RS, Offered, Id, Actions).
+
+%!  last_resorts(+Domain, -Ids) is det.
+%
+%   The sorted ids of Domain's last_resort/1 facts ([] when it has none).
+
+last_resorts(M, Ids) :-
+    (   current_predicate(M:last_resort/1)
+    ->  findall(I, M:last_resort(I), Ids0),
+        sort(Ids0, Ids)
+    ;   Ids = []
     ).
+
+%   App without the last-resort r-actions, unless nothing else would be left.
+without_last_resorts(Last, App, Offered) :-
+    exclude(last_pair(Last), App, Regular),
+    (   Regular == []
+    ->  Offered = App
+    ;   Offered = Regular
+    ).
+
+last_pair(Last, I-_) :- memberchk(I, Last).
 
 leads_into(M, K, S, Visited, A) :-
     M:transition(K, S, A, S2),

@@ -20,6 +20,7 @@ from pyrelrl.learn import (
     WatkinsQLambda,
     clone,
     explore,
+    offered,
     prefer_unvisited,
     run_episode,
     seed_q,
@@ -261,6 +262,22 @@ def test_prefer_unvisited_drops_only_what_leads_back():
     assert prefer_unvisited(app, back.__contains__) == {1: ["a"], 3: ["c"]}
     # Nothing fresh at all: keep everything rather than leave the agent without a choice.
     assert prefer_unvisited({2: ["b1", "b2"]}, back.__contains__) == {2: ["b1", "b2"]}
+
+
+def test_offered_keeps_last_resorts_for_when_nothing_else_is_left():
+    back = {"b1", "b2"}
+    app = {1: ["b1"], 2: ["b2", "c"], 9: ["b1", "d"]}
+    assert offered(app, {9}) == {1: ["b1"], 2: ["b2", "c"]}
+    assert offered(app, {9}, back.__contains__) == {2: ["c"]}
+    assert offered({1: ["b1"], 9: ["b2", "d"]}, {9}, back.__contains__) == {9: ["d"]}
+    # Everything leads back: the regular r-actions, unfiltered, as prefer_unvisited does.
+    assert offered({1: ["b1"], 9: ["b2"]}, {9}, back.__contains__) == {1: ["b1"]}
+    assert offered({9: ["b1"]}, {9}) == {9: ["b1"]}
+    assert offered(app) == app
+
+
+def test_a_domain_without_last_resort_facts_has_none(toy):
+    assert toy.last_resorts() == frozenset()
 
 
 def test_avoid_revisits_needs_an_env_that_can_tell(toy):

@@ -1,17 +1,23 @@
-%  Fallback r-action of the krk domain, consulted AFTER behavioural cloning (it would cover
-%  expert moves and so stop cloning from inducing anything). It gives a position whose
-%  r-state has no cloned r-action (an r-state never met on the training board, or one whose
-%  cloned postconditions cannot be met here) a sensible move instead of none.
+%  Fallback r-actions of the krk domain, consulted AFTER behavioural cloning (they would
+%  cover expert moves and so stop cloning from inducing anything).
 %
-%  r-action 900001 has no preconditions. Its instantiations are the moves of the first
-%  non-empty class, in order: mates; safe rook moves that shrink the black king's box; safe
-%  king moves that bring the kings closer without letting the box grow; any safe move
-%  (safe = the rook is not left hanging and black is not stalemated).
+%  r-action 900001 gives a position whose r-state has no cloned r-action (an r-state never
+%  met on the training board, or one whose cloned postconditions cannot be met here) a
+%  sensible move instead of none. It has no preconditions. Its instantiations are the moves
+%  of the first non-empty class, in order: mates; safe rook moves that shrink the black
+%  king's box; safe king moves that bring the kings closer without letting the box grow;
+%  any safe move (safe = the rook is not left hanging and black is not stalemated).
+%
+%  r-action 900002, every safe move, is a last resort: it is offered only when no other
+%  r-action is, which with avoid_revisits means when every instance of the others leads back
+%  to a position of the game. On 5x5 a white king kept on its edge by the black king
+%  otherwise never moved: the learned r-actions and 900001's first class there are all rook
+%  moves, and the rook ran out of fresh squares.
 
-:- multifile krk:r_action/4, krk:r_action/5.
-:- dynamic krk:r_action/4, krk:r_action/5.
+:- multifile krk:r_action/4, krk:r_action/5, krk:last_resort/1.
+:- dynamic krk:r_action/4, krk:r_action/5, krk:last_resort/1.
 
-%  The clause is compiled in module krk (krk:(Head :- Body)), not in the loading context:
+%  The clauses are compiled in module krk (krk:(Head :- Body)), not in the loading context:
 %  one r_action clause with another body module makes SWI-Prolog report every later one as
 %  krk:Body, which the signature index then no longer recognises.
 
@@ -19,3 +25,9 @@ krk:(r_action(900001, krk, S1, Move, S2) :-
         fallback_class(S1, Class),
         transition(krk, S1, Move, S2),
         fallback_fits(Class, S1, Move, S2)).
+
+krk:(r_action(900002, krk, S1, Move, S2) :-
+        transition(krk, S1, Move, S2),
+        fallback_fits(safe, S1, Move, S2)).
+
+krk:last_resort(900002).

@@ -32,7 +32,7 @@ from pyrelrl.krk.traces import TracePly, generate_traces, read_traces
 from pyrelrl.learn import QTable, RQLearning, WatkinsQLambda, episode_rng, episode_seed
 from pyrelrl.learn.checkpoint import check_resumable, load_checkpoint, save_checkpoint
 from pyrelrl.learn.export import LEARNED_FILE, export_policy
-from pyrelrl.learn.loop import run_episode
+from pyrelrl.learn.loop import offered, run_episode
 from pyrelrl.paths import domain_dir
 from pyrelrl.progress import Progress
 
@@ -242,6 +242,7 @@ def preference_seed(
                 continue
             frames += 1
             rs, app = domain.rstate_and_actions(KIND, position_term(p.position, p.size))
+            app = offered(app, domain.last_resorts())
             m = move_term(p.move)
             for i, moves in app.items():
                 key = (rs, i)
@@ -304,6 +305,7 @@ def quality_seed(
             seen.add((p.size, p.position))
             frames += 1
             rs, app = domain.rstate_and_actions(KIND, position_term(p.position, p.size))
+            app = offered(app, domain.last_resorts())
             deltas: dict[Any, float] = {}
             for i, moves in app.items():
                 key = (rs, i)

@@ -120,8 +120,8 @@ class KRKDomain(Domain):
         self.reindex()
 
     def consult_extra(self, path: str | Path) -> None:
-        """Consult another file of r-actions for this module (e.g. the fallbacks)."""
-        self.prolog.consult(path)
+        """As :meth:`Domain.consult_extra`, then reindex."""
+        super().consult_extra(path)
         self.reindex()
 
     def induce(self, kind: str, state: Any, action: Any, provenance: str = "") -> Induced:

@@ -11,6 +11,7 @@ from pyrelrl.learn.loop import (
     RelationalEnv,
     RevisitingEnv,
     Teacher,
+    offered,
     prefer_unvisited,
     run_episode,
 )
@@ -47,6 +48,7 @@ __all__ = [
     "export_policy",
     "load_tables",
     "make_agent",
+    "offered",
     "prefer_unvisited",
     "run_episode",
     "seed_q",

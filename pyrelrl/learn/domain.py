@@ -125,6 +125,7 @@ class Domain:
                 None,
             )
         self.learned: LearnedFile | None = None
+        self._last_resorts: frozenset[int] | None = None
         # The engine is per process: start from the rules file's own r-actions only.
         self.reset_learned()
         if learned is not None:
@@ -155,6 +156,19 @@ class Domain:
                     t("erase", Var("Ref")),
                 )
             )
+
+    def consult_extra(self, path: str | Path) -> None:
+        """Consult another file of r-actions for this module (e.g. hand-written fallbacks)."""
+        self.prolog.consult(path)
+        self._last_resorts = None
+
+    def last_resorts(self) -> frozenset[int]:
+        """Ids of the r-actions declared ``last_resort(Id)`` in the domain module: offered
+        only when no other r-action is (see :func:`pyrelrl.learn.loop.offered`)."""
+        if self._last_resorts is None:
+            res = self.prolog.query_once(_rel("last_resorts", self.module, Var("Ids")))
+            self._last_resorts = frozenset(int(i) for i in res["Ids"]) if res else frozenset()
+        return self._last_resorts
 
     # -- the hot path ---------------------------------------------------------------------
     def rstate(self, kind: str, state: Any) -> RState:

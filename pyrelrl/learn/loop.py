@@ -8,7 +8,7 @@ and ``el``, learned as separate problems on the same flights).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -83,12 +83,36 @@ def prefer_unvisited(
 
     When every instance leads back nothing is dropped: looping is better than stopping.
     """
+    return _fresh(app, revisits) or app
+
+
+def offered(
+    app: dict[int, list[Any]],
+    last_resorts: Collection[int] = (),
+    revisits: Callable[[Any], bool] | None = None,
+) -> dict[int, list[Any]]:
+    """The applicable r-actions the agent may choose from.
+
+    ``last_resorts`` (a domain's ``last_resort/1`` facts) are offered only when no other
+    r-action is: when none other applies or, with ``revisits``, when every other instance
+    leads back and a last resort has one that does not. With ``revisits`` instances that lead
+    back are dropped as in :func:`prefer_unvisited`.
+    """
+    regular = {i: v for i, v in app.items() if i not in last_resorts}
+    if revisits is None:
+        return regular or app
+    fresh = _fresh(app, revisits)
+    fresh_regular = {i: v for i, v in fresh.items() if i not in last_resorts}
+    return fresh_regular or fresh or regular or app
+
+
+def _fresh(app: dict[int, list[Any]], revisits: Callable[[Any], bool]) -> dict[int, list[Any]]:
     kept = {}
     for rid, instances in app.items():
         fresh = [a for a in instances if not revisits(a)]
         if fresh:
             kept[rid] = fresh
-    return kept or app
+    return kept
 
 
 def run_episode(
@@ -112,6 +136,7 @@ def run_episode(
 
     With ``avoid_revisits`` (the env must be a :class:`RevisitingEnv`) the agent chooses only
     among instances that do not lead back to a state of this episode, while there are any.
+    The domain's last-resort r-actions are offered only as :func:`offered` says.
     """
     if avoid_revisits and not callable(getattr(env, "revisits", None)):
         raise TypeError(f"avoid_revisits needs an env with revisits(), not {type(env).__name__}")
@@ -125,9 +150,8 @@ def run_episode(
     chosen: dict[str, int | None] = {}
     views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
     for k in kinds:
-        views[k] = _view(domain, k, state, teacher, out, provenance, 0)
-        if avoid_revisits:
-            views[k] = _unvisited(env, k, views[k])
+        view = _view(domain, k, state, teacher, out, provenance, 0)
+        views[k] = _offer(env, domain, k, view, avoid_revisits)
         s, app = views[k]
         chosen[k] = agents[k].start(s, sorted(app), rng) if app else None
     if any(a is None for a in chosen.values()):
@@ -148,9 +172,8 @@ def run_episode(
         next_views = {}
         if not terminated:
             for k in kinds:
-                next_views[k] = _view(domain, k, state, teacher, out, provenance, out.steps)
-                if avoid_revisits:
-                    next_views[k] = _unvisited(env, k, next_views[k])
+                view = _view(domain, k, state, teacher, out, provenance, out.steps)
+                next_views[k] = _offer(env, domain, k, view, avoid_revisits)
         stuck = [k for k in kinds if not terminated and not next_views[k][1]]
         for k in kinds:
             r = float(rewards[k])
@@ -179,11 +202,16 @@ def run_episode(
         views = next_views
 
 
-def _unvisited(
-    env: Any, kind: str, view: tuple[RState, dict[int, list[Any]]]
+def _offer(
+    env: Any,
+    domain: Domain,
+    kind: str,
+    view: tuple[RState, dict[int, list[Any]]],
+    avoid_revisits: bool,
 ) -> tuple[RState, dict[int, list[Any]]]:
     s, app = view
-    return s, prefer_unvisited(app, lambda a: env.revisits(kind, a))
+    revisits = (lambda a: env.revisits(kind, a)) if avoid_revisits else None
+    return s, offered(app, domain.last_resorts(), revisits)
 
 
 def _view(

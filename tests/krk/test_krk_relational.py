@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -313,6 +314,39 @@ def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
         checked += 1
 
 
+def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
+    """5x5, white king e1 kept on its edge by the black king: the learned r-actions met
+    there and the first class of fallback 900001 are all rook moves, so under avoid_revisits
+    the game used to loop once every rook move led back. The last resort 900002 (every safe
+    move) is offered exactly then, in Python and in Prolog, and walks the king out.
+    """
+    from pyrelrl.krk.learning import load_policy
+    from pyrelrl.learn import offered
+    from pyrelrl.paths import domain_dir
+
+    folder = domain_dir("krk") / "policies" / "default"
+    d, q = load_policy(folder)
+    d.prolog.consult(folder / "policy.pl")
+    assert d.last_resorts() == {900002}
+    board = Tablebase.load_or_build(5).board
+    pos = Position((4, 0), (0, 3), (3, 2), "w")  # WK e1, WR a4, BK d3
+    s = position_term(pos, 5)
+    _, app = d.rstate_and_actions(KIND, s)
+    assert 900002 in app
+    regular = [term_move(m) for i, ms in app.items() if i != 900002 for m in ms]
+    assert {m.piece for m in regular} == {"rook"}
+    assert 900002 not in offered(app, d.last_resorts())
+    rook_after = {board.apply(pos, m) for m in regular}
+    lead_back = partial(_leads, board, pos, into=rook_after)
+    kept = offered(app, d.last_resorts(), lead_back)
+    assert list(kept) == [900002]
+    assert "king" in {term_move(m).piece for m in kept[900002]}
+    fresh = _best_fresh(d, s, [position_term(p, 5) for p in rook_after])
+    assert fresh["Id"] == 900002
+    assert sorted(map(str, fresh["Ms"])) == sorted(map(str, kept[900002]))
+    assert _best_fresh(d, s, [])["Id"] != 900002
+
+
 def _best_fresh(d: KRKDomain, s: Term, visited: list[Term]) -> dict:
     goal = t("best_fresh_action", "krk", KIND, s, visited, Var("Id"), Var("Ms"))
     return d.prolog.query_once(goal, module="relrl")
@@ -348,7 +382,7 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
     extra = tmp_path / "extra.pl"
     extra.write_text(
         ":- multifile krk:r_action/5.\n:- dynamic krk:r_action/5.\n"
-        "krk:r_action(900002, krk, S1, M, S2) :- krk:transition(krk, S1, M, S2), "
+        "krk:r_action(900009, krk, S1, M, S2) :- krk:transition(krk, S1, M, S2), "
         "krk:outcome(S1, S2, mate).\n"
     )
     for run in range(2):
@@ -359,6 +393,6 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
         if run == 1:  # after the old-style file: krk:Body from then on (the engine is shared)
             assert qualified_body(d, 1)
         assert count(d, "r_sig", 5) == st.induced
-        assert count(d, "generic_r_action", 1) == 2  # r-action 0 of the rules, the fallback
+        assert count(d, "generic_r_action", 1) == 3  # r-action 0 of the rules, two fallbacks
         d.consult_extra(extra)
     d.reset_learned()
