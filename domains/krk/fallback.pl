@@ -12,10 +12,12 @@
 %  r-action is, which with avoid_revisits means when every instance of the others leads back
 %  to a position of the game. On 5x5 a white king kept on its edge by the black king
 %  otherwise never moved: the learned r-actions and 900001's first class there are all rook
-%  moves, and the rook ran out of fresh squares.
+%  moves, and the rook ran out of fresh squares. key_r_action(900002, safe_key) lets the
+%  signature index answer it from the per-move keys it computes anyway (it is never chosen
+%  but always applicable, and calling its clause made evaluation about 20% slower).
 
-:- multifile krk:r_action/4, krk:r_action/5, krk:last_resort/1.
-:- dynamic krk:r_action/4, krk:r_action/5, krk:last_resort/1.
+:- multifile krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:key_r_action/2.
+:- dynamic krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:key_r_action/2.
 
 %  The clauses are compiled in module krk (krk:(Head :- Body)), not in the loading context:
 %  one r_action clause with another body module makes SWI-Prolog report every later one as
@@ -31,3 +33,4 @@ krk:(r_action(900002, krk, S1, Move, S2) :-
         fallback_fits(safe, S1, Move, S2)).
 
 krk:last_resort(900002).
+krk:key_r_action(900002, safe_key).

@@ -26,8 +26,8 @@ needs no cap at all.
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 
-:- dynamic r_action/4, r_action/5.
-:- multifile r_action/4, r_action/5.
+:- dynamic r_action/4, r_action/5, key_r_action/2.
+:- multifile r_action/4, r_action/5, key_r_action/2.
 
 % --- declarations for relrl ----------------------------------------------------------------
 
@@ -383,23 +383,35 @@ fallback_fits(safe, S1, _, S2) :- safe_after(S1, S2).
 
 safe_after(S1, S2) :- outcome(S1, S2, O), O \== hanging, O \== stalemate.
 
+%!  safe_key(+Values) is semidet.
+%   The post_key_fast/3 values of a safe move (the outcome comes first): fallback.pl's
+%   key_r_action(900002, safe_key) lets the index answer "every safe move" from the keys it
+%   computes anyway instead of calling that r-action's clause.
+safe_key([Out|_]) :- Out \== hanging, Out \== stalemate.
+
 % --- fast applicability ----------------------------------------------------------------
 
 %   Induced r-actions all have the shape "the full r-state, one piece, every postcondition
 %   equal to a value". reindex/0 records each such clause as a signature row keyed by a
 %   hash, so that fast_rstate_and_actions/3 evaluates the relations once per legal move
-%   instead of once per clause. Other clauses (like r-action 0) are called as they are.
+%   instead of once per clause. A clause declared key_r_action(Id, Test) is answered by
+%   Test on the same per-move keys; other clauses (like r-action 0) are called as they are.
 %   The rows are a cache of the clause database, rebuilt whenever its size changes.
 
-:- dynamic r_sig/5, generic_r_action/1, index_size/1.
+:- dynamic r_sig/5, generic_r_action/1, key_sig/2, index_size/1.
 
 %!  reindex is det.
 %   Rebuild the signature index of the r-actions of kind krk.
 reindex :-
     retractall(r_sig(_, _, _, _, _)),
     retractall(generic_r_action(_)),
+    retractall(key_sig(_, _)),
     retractall(index_size(_)),
-    forall(clause(r_action(Id, krk, S1, A, S2), Body), index_clause(Id, S1, A, S2, Body)),
+    forall(clause(r_action(Id, krk, S1, A, S2), Body),
+           (   key_r_action(Id, Test)
+           ->  assertz(key_sig(Id, Test))
+           ;   index_clause(Id, S1, A, S2, Body)
+           )),
     forall(clause(r_action(Id, krk, _, _), _), assertz(generic_r_action(Id))),
     clause_count(C),
     assertz(index_size(C)).
@@ -453,26 +465,33 @@ post_value(Post, F, V) :- memberchk(F-V, Post).
 
 %!  fast_rstate_and_actions(+State, -RState, -Applicable) is det.
 %   Same answer as relrl:rstate_and_actions(krk, krk, State, RState, Applicable), computed
-%   from the signature index (see reindex/0).
+%   from the signature index (see reindex/0) and, for an r-action declared
+%   key_r_action(Id, Test), from call(Test, Key) on the same per-move keys (Test must hold
+%   of exactly the moves the r-action's clause allows).
 fast_rstate_and_actions(S, RS, App) :-
     ensure_index,
     findall(F, feature(krk, F), Fs),
     maplist(feature_atom(S), Fs, Atoms),
     msort(Atoms, RS),
-    findall(F, post_feature(krk, F), PFs),
-    findall(Id-M, fast_solution(S, RS, PFs, Id, M), Pairs0),
+    findall(M-Key,
+            ( transition(krk, S, M, S2), post_key_fast(S, S2, Key) ),
+            Keyed),
+    findall(Id-M, fast_solution(S, RS, Keyed, Id, M), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, App).
 
 feature_atom(S, F, Atom) :- call(F, S, V), !, Atom =.. [F, V].
 
-fast_solution(S, RS, _, Id, M) :-
-    transition(krk, S, M, S2),
+fast_solution(_, RS, Keyed, Id, M) :-
+    member(M-Key, Keyed),
     M = move(P, _, _),
-    post_key_fast(S, S2, Key),
     term_hash(k(RS, P, Key), H),
     r_sig(H, RS1, P, Key, Id),
     RS1 == RS.
+fast_solution(_, _, Keyed, Id, M) :-
+    key_sig(Id, Test),
+    member(M-Key, Keyed),
+    call(Test, Key).
 fast_solution(S, _, _, Id, M) :-
     generic_r_action(Id),
     (   clause(r_action(Id, krk, _, _, _), _)

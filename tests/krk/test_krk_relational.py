@@ -328,7 +328,8 @@ def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
     d, q = load_policy(folder)
     d.prolog.consult(folder / "policy.pl")
     assert d.last_resorts() == {900002}
-    board = Tablebase.load_or_build(5).board
+    tb = Tablebase.load_or_build(5)
+    board = tb.board
     pos = Position((4, 0), (0, 3), (3, 2), "w")  # WK e1, WR a4, BK d3
     s = position_term(pos, 5)
     _, app = d.rstate_and_actions(KIND, s)
@@ -345,6 +346,12 @@ def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
     assert fresh["Id"] == 900002
     assert sorted(map(str, fresh["Ms"])) == sorted(map(str, kept[900002]))
     assert _best_fresh(d, s, [])["Id"] != 900002
+    # The index answers 900002 from the move keys (key_r_action): still exactly its clause.
+    rng = np.random.default_rng(2)
+    for _ in range(8):
+        s = position_term(tb.sample_won_white(rng), 5)
+        d.clear_cache()
+        assert d.rstate_and_actions(KIND, s) == d.generic_rstate_and_actions(s)
 
 
 def _best_fresh(d: KRKDomain, s: Term, visited: list[Term]) -> dict:
@@ -393,6 +400,7 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
         if run == 1:  # after the old-style file: krk:Body from then on (the engine is shared)
             assert qualified_body(d, 1)
         assert count(d, "r_sig", 5) == st.induced
-        assert count(d, "generic_r_action", 1) == 3  # r-action 0 of the rules, two fallbacks
+        assert count(d, "generic_r_action", 1) == 2  # r-action 0 of the rules, fallback 900001
+        assert count(d, "key_sig", 2) == 1  # fallback 900002, answered from the move keys
         d.consult_extra(extra)
     d.reset_learned()
