@@ -283,15 +283,16 @@ def quality_seed(
     base: float = -60.0,
     scale: float = 50.0,
     loss: float = 30.0,
-    fallback_value: float = -61.0,
 ) -> int:
     """Q seeding from the tablebase expert's judgement of every applicable r-action.
 
     A greedy r-action policy plays a uniformly chosen instance of the r-action it picks, so
     what an r-action is worth in an r-state is the mean number of moves its instances waste
-    (:func:`move_delta`). For every (r-state, r-action) applicable in a white frame of the
+    (:func:`move_delta`). For every (r-state, r-action) offered in a white frame of the
     traces (every expert's frames: the weaker ones visit more varied positions),
-    Q = base + scale / (1 + mean waste). Fallback r-actions get ``fallback_value``.
+    Q = base + scale / (1 + mean waste). The fallback is judged like any other r-action: in
+    an r-state where its moves are good on the training board it is worth choosing, and on
+    larger boards that is often where the learned r-actions' moves go wrong.
     Returns the number of frames used.
     """
     total: dict[tuple[Any, int], float] = {}
@@ -319,10 +320,7 @@ def quality_seed(
                 total[key] = total.get(key, 0.0) + float(np.mean(vals))
                 count[key] = count.get(key, 0) + 1
     for key, c in count.items():
-        if key[1] >= FALLBACK_MIN_ID:
-            q[key] = fallback_value
-        else:
-            q[key] = base + scale / (1.0 + total[key] / c)
+        q[key] = base + scale / (1.0 + total[key] / c)
     return frames
 
 
@@ -605,7 +603,6 @@ def train_krk(
             tb,
             base=cfg.seed_base,
             scale=cfg.seed_scale,
-            fallback_value=cfg.seed_base - 1.0,
         )
     elif cfg.seed_mode == "preference":
         seeded = preference_seed(

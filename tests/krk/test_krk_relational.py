@@ -256,7 +256,7 @@ def test_move_delta_and_optimal_ties(tb5):
 
 
 def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
-    from pyrelrl.krk.learning import quality_seed, with_optimal_ties
+    from pyrelrl.krk.learning import move_delta, quality_seed, with_optimal_ties
     from pyrelrl.learn import QTable
 
     path = tmp_path / "t.jsonl"
@@ -276,6 +276,15 @@ def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
     best = {move_term(m) for m in tb5.best_white_moves(pos)}
     tops = [i for i, ms in app.items() if i < 900001 and set(ms) <= best]
     assert tops and all(one[rs, i] == pytest.approx(-10.0) for i in tops)
+    # The fallback is judged by its moves like every other r-action; the last resort, never
+    # offered beside them, is not seeded at all.
+    dom.consult_extra(fallback_path())
+    fb = QTable(-62.0)
+    quality_seed(dom, fb, [[games[0][0]]], tb5)
+    rs, app = dom.rstate_and_actions(KIND, position_term(pos, 5))
+    waste = np.mean([move_delta(tb5, pos, term_move(m), 30.0) for m in app[900001]])
+    assert fb[rs, 900001] == pytest.approx(-60.0 + 50.0 / (1.0 + waste))
+    assert (rs, 900002) not in fb.values
 
 
 def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
