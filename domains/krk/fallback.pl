@@ -3,7 +3,8 @@
 %
 %  r-action 900001 gives a position whose r-state has no cloned r-action (an r-state never
 %  met on the training board, or one whose cloned postconditions cannot be met here) a
-%  sensible move instead of none. It has no preconditions. Its instantiations are the moves
+%  sensible move instead of none; elsewhere it competes by its Q-value, seeded and learned
+%  like every r-action's. It has no preconditions. Its instantiations are the moves
 %  of the first non-empty class, in order: mates; safe rook moves that shrink the black
 %  king's box; safe king moves that bring the kings closer without letting the box grow;
 %  any safe move (safe = the rook is not left hanging and black is not stalemated).
