@@ -21,7 +21,6 @@ from pyrelrl.learn import (
     clone,
     explore,
     offered,
-    prefer_unvisited,
     run_episode,
     seed_q,
     train,
@@ -256,12 +255,12 @@ def test_lwr_regresses_within_an_r_state():
     ) == pytest.approx(pred)
 
 
-def test_prefer_unvisited_drops_only_what_leads_back():
+def test_offered_drops_only_what_leads_back():
     back = {"b1", "b2"}
     app = {1: ["a", "b1"], 2: ["b2"], 3: ["c"]}
-    assert prefer_unvisited(app, back.__contains__) == {1: ["a"], 3: ["c"]}
+    assert offered(app, revisits=back.__contains__) == {1: ["a"], 3: ["c"]}
     # Nothing fresh at all: keep everything rather than leave the agent without a choice.
-    assert prefer_unvisited({2: ["b1", "b2"]}, back.__contains__) == {2: ["b1", "b2"]}
+    assert offered({2: ["b1", "b2"]}, revisits=back.__contains__) == {2: ["b1", "b2"]}
 
 
 def test_offered_keeps_last_resorts_for_when_nothing_else_is_left():
@@ -270,7 +269,7 @@ def test_offered_keeps_last_resorts_for_when_nothing_else_is_left():
     assert offered(app, {9}) == {1: ["b1"], 2: ["b2", "c"]}
     assert offered(app, {9}, back.__contains__) == {2: ["c"]}
     assert offered({1: ["b1"], 9: ["b2", "d"]}, {9}, back.__contains__) == {9: ["d"]}
-    # Everything leads back: the regular r-actions, unfiltered, as prefer_unvisited does.
+    # Everything leads back: the regular r-actions, unfiltered.
     assert offered({1: ["b1"], 9: ["b2"]}, {9}, back.__contains__) == {1: ["b1"]}
     assert offered({9: ["b1"]}, {9}) == {9: ["b1"]}
     assert offered(app) == app

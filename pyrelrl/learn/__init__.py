@@ -12,7 +12,6 @@ from pyrelrl.learn.loop import (
     RevisitingEnv,
     Teacher,
     offered,
-    prefer_unvisited,
     run_episode,
 )
 from pyrelrl.learn.lwr import LWRDatabase
@@ -49,7 +48,6 @@ __all__ = [
     "load_tables",
     "make_agent",
     "offered",
-    "prefer_unvisited",
     "run_episode",
     "seed_q",
     "train",

@@ -76,16 +76,6 @@ def choose_instance(actions: list[Any], rng: np.random.Generator) -> Any:
     return actions[0] if len(actions) == 1 else actions[int(rng.integers(len(actions)))]
 
 
-def prefer_unvisited(
-    app: dict[int, list[Any]], revisits: Callable[[Any], bool]
-) -> dict[int, list[Any]]:
-    """``app`` without the instances that lead back, and without r-actions left empty.
-
-    When every instance leads back nothing is dropped: looping is better than stopping.
-    """
-    return _fresh(app, revisits) or app
-
-
 def offered(
     app: dict[int, list[Any]],
     last_resorts: Collection[int] = (),
@@ -93,17 +83,21 @@ def offered(
 ) -> dict[int, list[Any]]:
     """The applicable r-actions the agent may choose from.
 
-    ``last_resorts`` (a domain's ``last_resort/1`` facts) are offered only when no other
-    r-action is: when none other applies or, with ``revisits``, when every other instance
-    leads back and a last resort has one that does not. With ``revisits`` instances that lead
-    back are dropped as in :func:`prefer_unvisited`.
+    With ``revisits``, instances that lead back are dropped, and so are r-actions left
+    without one. ``last_resorts`` (a domain's ``last_resort/1`` facts) are offered only when
+    no other r-action is: when none other applies or, with ``revisits``, when every other
+    instance leads back and a last resort has one that does not. When everything leads back
+    nothing is dropped: looping is better than stopping.
     """
     regular = {i: v for i, v in app.items() if i not in last_resorts}
     if revisits is None:
         return regular or app
-    fresh = _fresh(app, revisits)
-    fresh_regular = {i: v for i, v in fresh.items() if i not in last_resorts}
-    return fresh_regular or fresh or regular or app
+    # Last resorts are checked only when needed: in KRK theirs are every safe move.
+    fresh = _fresh(regular, revisits)
+    if fresh:
+        return fresh
+    last = {i: v for i, v in app.items() if i in last_resorts}
+    return _fresh(last, revisits) or regular or app
 
 
 def _fresh(app: dict[int, list[Any]], revisits: Callable[[Any], bool]) -> dict[int, list[Any]]:

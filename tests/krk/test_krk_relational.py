@@ -292,7 +292,7 @@ def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
     of the best r-action's moves visited, it answers what Python's rule keeps and ranks
     first."""
     from pyrelrl.krk.learning import load_policy
-    from pyrelrl.learn import prefer_unvisited
+    from pyrelrl.learn import offered
     from pyrelrl.paths import domain_dir
 
     folder = domain_dir("krk") / "policies" / "default"
@@ -313,7 +313,7 @@ def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
         assert q[rs, best] == max(q[rs, i] for i in app)
         after = {board.apply(pos, term_move(m)) for m in app[best]}
         second = _best_fresh(d, s, [position_term(p, 8) for p in after])
-        kept = prefer_unvisited(app, lambda m, pos=pos, after=after: _leads(board, pos, m, after))
+        kept = offered(app, d.last_resorts(), partial(_leads, board, pos, into=after))
         assert best not in kept and second["Id"] in kept
         assert q[rs, second["Id"]] == max(q[rs, i] for i in kept)
         assert sorted(map(str, second["Ms"])) == sorted(map(str, kept[second["Id"]]))
