@@ -365,9 +365,9 @@ r_action(0, krk, S1, move(rook, From, To), S2) :-
 % --- the fallback's move classes (used by fallback.pl) --------------------------------
 
 %!  fallback_class(+State, -Class) is det.
-%   The first class (mate, squeeze, approach, safe) that some legal move of State fits.
+%   The first class (mate, squeeze, approach, hold, safe) that some legal move of State fits.
 fallback_class(S1, Class) :-
-    member(Class, [mate, squeeze, approach, safe]),
+    member(Class, [mate, squeeze, approach, hold, safe]),
     once(( transition(krk, S1, M, S2), fallback_fits(Class, S1, M, S2) )),
     !.
 fallback_class(_, none).
@@ -379,6 +379,13 @@ fallback_fits(squeeze, S1, move(rook, _, _), S2) :-
     safe_after(S1, S2), box_change(S1, S2, shrinks).
 fallback_fits(approach, S1, move(king, _, _), S2) :-
     safe_after(S1, S2), kings_change(S1, S2, closer), box_change(S1, S2, C), C \== grows.
+% hold: give nothing back when neither squeezing nor approaching is possible (kings two
+% apart, rook unprotected). Without it the last class was any safe move, and a precondition-
+% free policy of these classes mated in 1% of 12x12 games instead of 38%.
+fallback_fits(hold, S1, _, S2) :-
+    safe_after(S1, S2),
+    box_change(S1, S2, C), C \== grows,
+    kings_change(S1, S2, K), K \== farther.
 fallback_fits(safe, S1, _, S2) :- safe_after(S1, S2).
 
 safe_after(S1, S2) :- outcome(S1, S2, O), O \== hanging, O \== stalemate.
