@@ -211,6 +211,21 @@ def test_consistency_on_sampled_positions(dom, tb5, tmp_path):
     assert all(0 < v.applicable < v.instances for v in violations)
 
 
+def test_fallback_holds_when_it_can_neither_squeeze_nor_approach(dom):
+    """White king e3, rook d4 (protected), black king e5 next to it: every shrinking rook
+    move would land on the black king's line, and the kings cannot come closer. The
+    fallback then plays its hold class, the one safe move that neither lets the box grow nor
+    takes the kings apart (Kd3; Kf3 leaves the rook hanging), not any safe move."""
+    dom.consult_extra(fallback_path())
+    s = P("e3", "d4", "e5")
+    cls = dom.prolog.query_once(t("fallback_class", s, Var("C")), module="krk")["C"]
+    assert str(cls) == "hold"
+    _, app = dom.rstate_and_actions(KIND, s)
+    b = Board.of(8)
+    assert [term_move(m) for m in app[900001]] == [Move("king", b.parse("e3"), b.parse("d3"))]
+    assert len(app[900002]) > 1  # the safe moves the old last class would have offered
+
+
 def test_shipped_policy_answers_best_action(prolog):
     from pyrelrl.krk.learning import load_policy
     from pyrelrl.paths import domain_dir
