@@ -226,6 +226,28 @@ def test_fallback_holds_when_it_can_neither_squeeze_nor_approach(dom):
     assert len(app[900002]) > 1  # the safe moves the old last class would have offered
 
 
+def test_fallback_squeezes_only_where_the_rook_stays_out_of_reach(dom):
+    """White king a1, rook h4, black king e6: six rook moves shrink the box, but after Rc4,
+    Rd4, Rf4 or Rg4 the black king answers by attacking the rook, which then has to run and
+    give the box back. The fallback's squeezes are Rb4 and Rh5, beyond its next step."""
+    dom.consult_extra(fallback_path())
+    s = P("a1", "h4", "e6")
+    b = Board.of(8)
+    _, app = dom.rstate_and_actions(KIND, s)
+    assert sorted(term_move(m) for m in app[900001]) == [
+        Move("rook", b.parse("h4"), b.parse(x)) for x in ("b4", "h5")
+    ]
+
+    def shrinks(m: Term) -> bool:
+        post = dom.prolog.query_once(t("move_signature", s, m, Var("P")), module="krk")["P"]
+        return any(a.name == "box_change" and str(a.args[0]) == "shrinks" for a in post)
+
+    rook = [m for m in app[900002] if term_move(m).piece == "rook"]
+    assert {term_move(m).to for m in rook if shrinks(m)} == {
+        b.parse(x) for x in ("b4", "c4", "d4", "f4", "g4", "h5")
+    }
+
+
 def test_shipped_policy_answers_best_action(prolog):
     from pyrelrl.krk.learning import load_policy
     from pyrelrl.paths import domain_dir
@@ -339,10 +361,11 @@ def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
 
 
 def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
-    """5x5, white king e1 kept on its edge by the black king: the learned r-actions met
-    there and the first class of fallback 900001 are all rook moves, so under avoid_revisits
-    the game used to loop once every rook move led back. The last resort 900002 (every safe
-    move) is offered exactly then, in Python and in Prolog, and walks the king out.
+    """5x5, white king a1 kept in its corner by the black king on b3: the learned r-action
+    met there and the moves of fallback 900001 are all rook moves, so under avoid_revisits
+    the game would loop once every rook move led back (before the last resort, that was
+    every 5x5 failure). The last resort 900002 (every safe move) is offered exactly then, in
+    Python and in Prolog, and walks the king out.
     """
     from pyrelrl.krk.learning import load_policy
     from pyrelrl.learn import offered
@@ -354,7 +377,7 @@ def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
     assert d.last_resorts() == {900002}
     tb = Tablebase.load_or_build(5)
     board = tb.board
-    pos = Position((4, 0), (0, 3), (3, 2), "w")  # WK e1, WR a4, BK d3
+    pos = Position((0, 0), (4, 0), (1, 2), "w")  # WK a1, WR e1, BK b3
     s = position_term(pos, 5)
     _, app = d.rstate_and_actions(KIND, s)
     assert 900002 in app
