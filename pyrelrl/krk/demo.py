@@ -1,5 +1,6 @@
-"""A short KRK run for ``make demo``: BC + Q seeding + Q(lambda) on 8x8, then evaluation on
-8x8 and on one other board size without relearning, printed beside the chapter's targets."""
+"""The KRK run of ``make demo``: BC + Q seeding + Q(lambda) on 8x8 with ``krk train``'s
+defaults (so it trains what the shipped policy was trained with), then evaluation on 8x8
+and on one other board size without relearning, printed beside the chapter's targets."""
 
 from __future__ import annotations
 
@@ -23,13 +24,13 @@ def run_demo(
     out_dir: str | Path,
     seed: int = 0,
     *,
-    episodes: int = 1000,
-    trace_games: int = 1000,
+    episodes: int = TrainConfig.episodes,
+    trace_games: int = TrainConfig.trace_games,
     positions: int = 300,
     transfer_size: int = 10,
     progress: bool = True,
 ) -> dict[str, Any]:
-    """Train briefly on 8x8, evaluate on 8x8 and ``transfer_size``; print and return a table.
+    """Train on 8x8, evaluate on 8x8 and ``transfer_size``; print and return a table.
 
     Writes the policy and ``demo.json`` into ``out_dir``. Same seed, same numbers.
     """
