@@ -379,9 +379,9 @@ fallback_fits(squeeze, S1, move(rook, _, _), S2) :-
     safe_after(S1, S2), box_change(S1, S2, shrinks), rook_holds(S2).
 fallback_fits(approach, S1, move(king, _, _), S2) :-
     safe_after(S1, S2), kings_change(S1, S2, closer), box_change(S1, S2, C), C \== grows.
-% hold: give nothing back when neither squeezing nor approaching is possible (kings two
-% apart, rook unprotected). Without it the last class was any safe move, and a precondition-
-% free policy of these classes mated in 1% of 12x12 games instead of 38%.
+% hold: give nothing back when neither squeezing nor approaching is possible (the kings two
+% apart, say). Without it the last class was any safe move, and a precondition-free policy
+% of these classes mated in 1% of 12x12 games instead of 38%.
 fallback_fits(hold, S1, _, S2) :-
     safe_after(S1, S2),
     box_change(S1, S2, C), C \== grows,
