@@ -388,24 +388,27 @@ fallback_fits(hold, S1, _, S2) :-
     kings_change(S1, S2, K), K \== farther.
 fallback_fits(safe, S1, _, S2) :- safe_after(S1, S2).
 
-safe_after(S1, S2) :- outcome(S1, S2, O), O \== hanging, O \== stalemate.
+safe_after(S1, S2) :- outcome(S1, S2, O), safe_outcome(O).
+
+safe_outcome(O) :- O \== hanging, O \== stalemate.
 
 %!  rook_holds(+State) is semidet.
 %   The black king (to move) cannot attack the rook with its next step, or the white king
 %   guards the rook. A squeeze that the black king can answer by attacking the rook makes it
 %   run and gives the box back: with squeezes like that, the precondition-free fallback
 %   alone mated in 38% of 12x12 games; with this test, 70%.
-rook_holds(krk(_, WK, WR, BK)) :-
+rook_holds(S) :-
+    S = krk(_, _, WR, BK),
     (   cheb(BK, WR, D), D >= 3
     ->  true
-    ;   cheb(WK, WR, 1)
+    ;   rook_protected(S, yes)
     ).
 
 %!  safe_key(+Values) is semidet.
 %   The post_key_fast/3 values of a safe move (the outcome comes first): fallback.pl's
 %   key_r_action(900002, safe_key) lets the index answer "every safe move" from the keys it
 %   computes anyway instead of calling that r-action's clause.
-safe_key([Out|_]) :- Out \== hanging, Out \== stalemate.
+safe_key([Out|_]) :- safe_outcome(Out).
 
 % --- fast applicability ----------------------------------------------------------------
 
