@@ -130,7 +130,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument(
         "--extra-seeds",
-        default="1,2",
+        default="1,2,3,4",
         help="training seeds whose transfer tables are reported too ('' for none)",
     )
     ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
@@ -200,6 +200,9 @@ def main() -> None:
         "transfer_sizes": list(SIZES),
         "transfer_mate_rate_by_training_seed": by_seed,
         "transfer_worst_seed": [min(col) for col in zip(*by_seed.values(), strict=True)],
+        "transfer_mean_over_seeds": [
+            sum(col) / len(col) for col in zip(*by_seed.values(), strict=True)
+        ],
         "bridge": cost,
         "targets": {
             "mate_rate_8x8": 1.0,

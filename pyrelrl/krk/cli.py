@@ -90,6 +90,20 @@ def register(subparsers: Any) -> None:
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_eval)
 
+    p = sub.add_parser(
+        "aliasing",
+        help="per r-state, the moves the policy's pick wastes on a training and a target size",
+    )
+    p.add_argument("--policy", type=Path, default=None, help="policy folder (default: shipped)")
+    p.add_argument("--size", type=_size, default=12, help="target board size")
+    p.add_argument("--train-size", type=_size, default=8)
+    p.add_argument("--positions", type=int, default=20000, help="sampled won positions per size")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--top", type=int, default=20, help="r-states to report")
+    p.add_argument("--json", type=Path, default=None)
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_aliasing)
+
 
 def cmd_tablebase(args: argparse.Namespace) -> int:
     """Build (or load the cached) tablebase; write CSV and/or print the summary."""
@@ -196,4 +210,46 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if args.json is not None:
         atomic_write_text(args.json, text + "\n")
     print(text)
+    return 0
+
+
+def cmd_aliasing(args: argparse.Namespace) -> int:
+    """Print (and write) the r-states whose pick wastes most on the target size."""
+    from pyrelrl.krk.aliasing import aliasing_report, board_losses
+    from pyrelrl.krk.learning import load_policy
+    from pyrelrl.krk.tablebase import Tablebase
+
+    if args.positions < 1 or args.top < 1:
+        raise InputError("--positions and --top must be positive")
+    folder = args.policy or domain_dir("krk") / "policies" / "default"
+    domain, q = load_policy(folder)
+    losses = [
+        board_losses(
+            domain,
+            q,
+            Tablebase.load_or_build(n),
+            args.positions,
+            args.seed,
+            progress=not args.quiet,
+        )
+        for n in (args.train_size, args.size)
+    ]
+    rep = aliasing_report(*losses, top=args.top)
+    rep = {"policy": str(folder), "train_size": args.train_size, "size": args.size} | rep
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(rep, indent=1) + "\n")
+    n, m = args.train_size, args.size
+    print(
+        f"wasted moves per position beyond the best offered r-action: {n}x{n} "
+        f"{rep['train_loss_per_position']:.3f}, {m}x{m} {rep['target_loss_per_position']:.3f}; "
+        f"{rep['target_share_unseen_on_train']:.1%} of {m}x{m} positions in r-states unseen "
+        f"on {n}x{n}"
+    )
+    print(f"{'cost':>6} {'share':>6} {m:>3}x{m:<3} {n:>3}x{n:<3} pick  best  r-state")
+    for r in rep["rows"]:
+        tl = "unseen" if r["train_loss"] is None else f"{r['train_loss']:.2f}"
+        print(
+            f"{r['cost']:6.3f} {r['target_share']:6.1%} {r['target_loss']:7.2f} {tl:>7} "
+            f"{r['target_pick']!s:>5} {r['target_best']!s:>5}  {r['rstate']}"
+        )
     return 0

@@ -224,3 +224,39 @@ def test_avoiding_revisits_breaks_the_shipped_policys_loops(tmp_path):
     assert bare.timeouts > 0
     assert fresh.timeouts < bare.timeouts and fresh.mate_rate > bare.mate_rate
     assert fresh.draws == 0
+
+
+def test_aliasing_reports_where_the_pick_wastes_moves(tmp_path, capsys):
+    out = tmp_path / "alias.json"
+    args = ["krk", "aliasing", "--size", "6", "--train-size", "5", "--positions", "300"]
+    assert run(*args, "--top", "5", "--json", str(out), "--quiet") == 0
+    rep = json.loads(out.read_text())
+    assert rep["train_size"] == 5 and rep["size"] == 6
+    assert rep["train_positions"] == rep["target_positions"] == 300
+    assert 0.0 <= rep["target_share_unseen_on_train"] <= 1.0
+    rows = rep["rows"]
+    assert 0 < len(rows) <= 5
+    assert [r["cost"] for r in rows] == sorted((r["cost"] for r in rows), reverse=True)
+    for r in rows:
+        assert r["target_loss"] >= 0.0 and 0.0 < r["target_share"] <= 1.0
+        assert r["cost"] == pytest.approx(r["target_share"] * r["target_loss"])
+        assert (r["train_loss"] is None) == (r["train_positions"] == 0)
+    assert sum(r["cost"] for r in rows) <= rep["target_loss_per_position"] + 1e-9
+    assert "r-state" in capsys.readouterr().out
+    with pytest.raises(InputError):
+        run(*args[:-1], "0", "--quiet")
+
+
+def test_aliasing_loss_is_lower_for_the_learned_picks_than_for_arbitrary_ones(tb8):
+    """On its own training board the learned Q-table picks better r-actions than one that
+    rates every r-action the same (so the lowest id is picked)."""
+    from pyrelrl.krk.aliasing import board_losses
+    from pyrelrl.krk.learning import load_policy
+    from pyrelrl.learn import QTable
+
+    d, q = load_policy(POLICY)
+    learned = board_losses(d, q, tb8, 300, 3)
+    arbitrary = board_losses(d, QTable(), tb8, 300, 3)
+    assert sum(r.positions for r in learned.values()) == 300
+    # Measured: 126 against 253 wasted moves.
+    assert sum(r.loss for r in learned.values()) < 0.75 * sum(r.loss for r in arbitrary.values())

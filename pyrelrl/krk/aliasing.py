@@ -1,0 +1,148 @@
+"""Where a policy's r-states alias across board sizes: a diagnostic, never a training signal.
+
+An r-state stands for positions of every board size. The policy picks one r-action per
+r-state, and what that r-action is worth can change with the size: on 8x8 a king move in a
+``king_dist(far)`` r-state may be as good as a squeeze, on 12x12, where "far" means up to 11
+squares, it wastes moves. For sampled won positions of a training and a target size this
+module measures, per r-state, how many moves the policy's pick wastes beyond the best
+r-action applicable in the same position (both judged by the tablebase against optimal
+defence), so that a relation designer sees which r-states to split.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pyrelrl.engine.terms import show
+from pyrelrl.krk.learning import eval_positions, move_delta
+from pyrelrl.krk.relational import KIND, KRKDomain, position_term, term_move
+from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.learn import QTable
+from pyrelrl.learn.loop import offered
+from pyrelrl.progress import Progress
+
+#: A move that throws the win away counts as this many wasted moves (as in quality seeding).
+LOSS = 30.0
+
+
+@dataclass
+class BoardLoss:
+    """Per r-state sums over one board's sampled positions."""
+
+    positions: int = 0
+    loss: float = 0.0
+    picks: dict[int, int] = field(default_factory=dict)
+    bests: dict[int, int] = field(default_factory=dict)
+
+    def mean(self) -> float | None:
+        return self.loss / self.positions if self.positions else None
+
+
+def board_losses(
+    domain: KRKDomain,
+    q: QTable,
+    tb: Tablebase,
+    positions: int,
+    seed: int,
+    *,
+    progress: bool = False,
+) -> dict[Any, BoardLoss]:
+    """For ``positions`` sampled won positions of ``tb``'s board (white to move), per
+    r-state: how often it occurs, the moves the greedy pick wastes beyond the best offered
+    r-action (each r-action judged by the mean waste of its instances, the move among them
+    being chosen uniformly), and which r-actions were picked and best."""
+    out: dict[Any, BoardLoss] = {}
+    starts = eval_positions(tb, positions, seed)
+    bar = Progress(len(starts), f"aliasing {tb.n}x{tb.n}", enabled=progress)
+    last = domain.last_resorts()
+    for pos, _ in starts:
+        rs, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
+        app = offered(app, last)
+        if not app:
+            bar.update(1)
+            continue
+        waste: dict[str, float] = {}
+        value: dict[int, float] = {}
+        for i, moves in app.items():
+            vals = []
+            for m in moves:
+                key = show(m)
+                if key not in waste:
+                    waste[key] = move_delta(tb, pos, term_move(m), LOSS)
+                vals.append(waste[key])
+            value[i] = float(np.mean(vals))
+        ids = sorted(app)
+        # The lowest id among equal Q-values (the agent breaks such ties at random).
+        pick = max(ids, key=lambda i: q[rs, i])
+        best = min(ids, key=lambda i: value[i])
+        row = out.setdefault(rs, BoardLoss())
+        row.positions += 1
+        row.loss += value[pick] - value[best]
+        row.picks[pick] = row.picks.get(pick, 0) + 1
+        row.bests[best] = row.bests.get(best, 0) + 1
+        bar.update(1)
+    bar.close()
+    return out
+
+
+def _top(counts: dict[int, int]) -> int | None:
+    return max(counts, key=lambda i: (counts[i], -i)) if counts else None
+
+
+@dataclass
+class AliasRow:
+    """One r-state of the target board."""
+
+    rstate: str
+    target_share: float
+    target_loss: float
+    train_loss: float | None
+    train_positions: int
+    target_pick: int | None
+    target_best: int | None
+
+    @property
+    def cost(self) -> float:
+        """Wasted moves per sampled target position that this r-state accounts for."""
+        return self.target_share * self.target_loss
+
+
+def aliasing_report(
+    train: dict[Any, BoardLoss], target: dict[Any, BoardLoss], top: int = 20
+) -> dict[str, Any]:
+    """Compare the two boards' per-r-state losses; rows sorted by their cost on the target."""
+    n_target = sum(r.positions for r in target.values())
+    n_train = sum(r.positions for r in train.values())
+    rows = []
+    for rs, r in target.items():
+        tr = train.get(rs)
+        mean = r.mean()
+        rows.append(
+            AliasRow(
+                rstate=", ".join(show(a) for a in rs),
+                target_share=r.positions / n_target,
+                target_loss=0.0 if mean is None else mean,
+                train_loss=None if tr is None else tr.mean(),
+                train_positions=0 if tr is None else tr.positions,
+                target_pick=_top(r.picks),
+                target_best=_top(r.bests),
+            )
+        )
+    rows.sort(key=lambda a: -a.cost)
+    unseen = sum(r.positions for rs, r in target.items() if rs not in train)
+    return {
+        "train_positions": n_train,
+        "target_positions": n_target,
+        "train_loss_per_position": _per(train.values(), n_train),
+        "target_loss_per_position": _per(target.values(), n_target),
+        "target_share_unseen_on_train": unseen / n_target if n_target else 0.0,
+        "rows": [asdict(a) | {"cost": a.cost} for a in rows[:top]],
+    }
+
+
+def _per(rows: Iterable[BoardLoss], n: int) -> float:
+    return sum(r.loss for r in rows) / n if n else 0.0
