@@ -39,6 +39,7 @@ class BoardLoss:
     bests: dict[int, int] = field(default_factory=dict)
 
     def mean(self) -> float | None:
+        """Moves lost per position of this r-state (None when it never occurred)."""
         return self.loss / self.positions if self.positions else None
 
 
