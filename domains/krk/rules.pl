@@ -388,8 +388,12 @@ fallback_fits(hold, S1, _, S2) :-
     kings_change(S1, S2, K), K \== farther.
 fallback_fits(safe, S1, _, S2) :- safe_after(S1, S2).
 
+%!  safe_after(+S1, +S2) is semidet.
+%   The move from S1 to S2 neither leaves the rook hanging nor stalemates black.
 safe_after(S1, S2) :- outcome(S1, S2, O), safe_outcome(O).
 
+%!  safe_outcome(+Outcome) is semidet.
+%   An outcome/3 value that keeps the win: not hanging, not stalemate.
 safe_outcome(O) :- O \== hanging, O \== stalemate.
 
 %!  rook_holds(+State) is semidet.

@@ -15,11 +15,9 @@ from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-import numpy as np
-
 from pyrelrl.engine.terms import show
-from pyrelrl.krk.learning import eval_positions, move_delta
-from pyrelrl.krk.relational import KIND, KRKDomain, position_term, term_move
+from pyrelrl.krk.learning import eval_positions, r_action_wastes
+from pyrelrl.krk.relational import KIND, KRKDomain, position_term
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn import QTable
 from pyrelrl.learn.loop import offered
@@ -38,9 +36,9 @@ class BoardLoss:
     picks: dict[int, int] = field(default_factory=dict)
     bests: dict[int, int] = field(default_factory=dict)
 
-    def mean(self) -> float | None:
-        """Moves lost per position of this r-state (None when it never occurred)."""
-        return self.loss / self.positions if self.positions else None
+    def mean(self) -> float:
+        """Moves lost per position of this r-state."""
+        return self.loss / self.positions if self.positions else 0.0
 
 
 def board_losses(
@@ -66,16 +64,7 @@ def board_losses(
         if not app:
             bar.update(1)
             continue
-        waste: dict[str, float] = {}
-        value: dict[int, float] = {}
-        for i, moves in app.items():
-            vals = []
-            for m in moves:
-                key = show(m)
-                if key not in waste:
-                    waste[key] = move_delta(tb, pos, term_move(m), LOSS)
-                vals.append(waste[key])
-            value[i] = float(np.mean(vals))
+        value = r_action_wastes(tb, pos, app, LOSS)
         ids = sorted(app)
         # The lowest id among equal Q-values (the agent breaks such ties at random).
         pick = max(ids, key=lambda i: q[rs, i])
@@ -121,12 +110,11 @@ def aliasing_report(
     rows = []
     for rs, r in target.items():
         tr = train.get(rs)
-        mean = r.mean()
         rows.append(
             AliasRow(
                 rstate=", ".join(show(a) for a in rs),
                 target_share=r.positions / n_target,
-                target_loss=0.0 if mean is None else mean,
+                target_loss=r.mean(),
                 train_loss=None if tr is None else tr.mean(),
                 train_positions=0 if tr is None else tr.positions,
                 target_pick=_top(r.picks),

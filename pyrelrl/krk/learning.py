@@ -274,6 +274,25 @@ def move_delta(tb: Tablebase, pos: Position, move: Move, loss: float) -> float:
     return float(d_after - (d0 - 1))
 
 
+def r_action_wastes(
+    tb: Tablebase, pos: Position, app: dict[int, list[Any]], loss: float
+) -> dict[int, float]:
+    """Per applicable r-action, the mean :func:`move_delta` of its instances in ``pos``
+    (what a greedy policy that plays a uniformly chosen instance wastes there)."""
+    deltas: dict[Any, float] = {}
+    out: dict[int, float] = {}
+    for i, moves in app.items():
+        vals = []
+        for m in moves:
+            d = deltas.get(m)
+            if d is None:
+                d = move_delta(tb, pos, term_move(m), loss)
+                deltas[m] = d
+            vals.append(d)
+        out[i] = float(np.mean(vals))
+    return out
+
+
 def quality_seed(
     domain: KRKDomain,
     q: QTable,
@@ -307,17 +326,9 @@ def quality_seed(
             frames += 1
             rs, app = domain.rstate_and_actions(KIND, position_term(p.position, p.size))
             app = offered(app, domain.last_resorts())
-            deltas: dict[Any, float] = {}
-            for i, moves in app.items():
+            for i, waste in r_action_wastes(tb, p.position, app, loss).items():
                 key = (rs, i)
-                vals = []
-                for m in moves:
-                    d = deltas.get(m)
-                    if d is None:
-                        d = move_delta(tb, p.position, term_move(m), loss)
-                        deltas[m] = d
-                    vals.append(d)
-                total[key] = total.get(key, 0.0) + float(np.mean(vals))
+                total[key] = total.get(key, 0.0) + waste
                 count[key] = count.get(key, 0) + 1
     for key, c in count.items():
         q[key] = base + scale / (1.0 + total[key] / c)
