@@ -32,3 +32,11 @@ def test_check_names_file_and_line_of_a_broken_rules_file(tmp_path: Path, capsys
     assert main(["check", str(bad)]) == 2
     err = capsys.readouterr().err
     assert f"{bad}:" in err and "Syntax error" in err
+
+
+def test_bad_training_hyperparameters_are_refused_before_any_work(tmp_path: Path, capsys):
+    out = tmp_path / "pol"
+    args = ["robot", "train", "--task", "navigate", "--out", str(out), "--lwr-speed-power", "-1"]
+    assert main(args) == 2
+    assert "lwr_speed_power must be finite and >= 0" in capsys.readouterr().err
+    assert not out.exists()

@@ -21,7 +21,7 @@ which side of the black king the white king stands, measured along the box's axe
 needs no cap at all.
 */
 
-:- use_module(library(lists), [member/2, nth0/3]).
+:- use_module(library(lists), [member/2, nth0/3, nth1/3]).
 :- use_module(library(apply), [maplist/3, foldl/4]).
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
@@ -438,7 +438,7 @@ reindex :-
            ;   index_clause(Id, S1, A, S2, Body)
            )),
     forall(clause(r_action(Id, krk, _, _), _), assertz(generic_r_action(Id))),
-    clause_count(C),
+    once(clause_count(C)),
     assertz(index_size(C)).
 
 clause_count(C) :-
@@ -585,6 +585,16 @@ index_r_action(Id) :-
     retractall(index_size(_)),
     once(clause_count(C)),
     assertz(index_size(C)).
+
+%!  r_action_post(?Id, ?Feature, ?Value) is nondet.
+%   r-action Id's postcondition requires Feature to have Value after the move (for the
+%   induced r-actions of the signature index; r-actions without that shape have no row).
+r_action_post(Id, F, V) :-
+    ensure_index,
+    findall(PF, post_feature(krk, PF), PFs),
+    r_sig(_, _, _, Key, Id),
+    nth1(I, PFs, F),
+    nth1(I, Key, V).
 
 post_val(S1, S2, F, V) :- call(F, S1, S2, V), !.
 

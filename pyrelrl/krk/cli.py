@@ -58,6 +58,12 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--algorithm", choices=["qlambda", "q"], default="qlambda")
     p.add_argument(
+        "--squeeze-bonus",
+        type=float,
+        default=2.0,
+        help="added to the Q seed of r-actions that shrink the black king's box (default 2)",
+    )
+    p.add_argument(
         "--allow-revisits",
         action="store_true",
         help="let white move back into a position of the same game (default: avoided)",
@@ -160,6 +166,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         seed=args.seed,
         trace_games=args.trace_games,
         algorithm=args.algorithm,
+        squeeze_bonus=args.squeeze_bonus,
         eval_every=args.eval_every,
         checkpoint_every=args.checkpoint_every,
         avoid_revisits=not args.allow_revisits,

@@ -132,6 +132,19 @@ class KRKDomain(Domain):
             self.prolog.query_once(qualified(self.module, t("index_r_action", res.id)))
         return res
 
+    def r_actions_with_post(self, feature: str, value: str) -> frozenset[int]:
+        """Ids of the induced r-actions whose postcondition requires ``feature`` = ``value``."""
+        res = self.prolog.query_once(
+            t(
+                "findall",
+                Var("Id"),
+                qualified(self.module, t("r_action_post", Var("Id"), feature, value)),
+                Var("Ids"),
+            )
+        )
+        assert res is not None
+        return frozenset(int(i) for i in res["Ids"])
+
     def _move(self, code: int) -> Term:
         m = self._codes.get(code)
         if m is None:

@@ -47,6 +47,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     tr.add_argument("--episodes", type=int, default=200)
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--checkpoint-every", type=int, default=50)
+    tr.add_argument(
+        "--lwr-speed-power",
+        type=float,
+        default=1.0,
+        help="weigh LWR registers by their trace's speed to this power (1: by route covered;"
+        " above 1 the faster demonstrations count more)",
+    )
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint")
     tr.add_argument("--no-progress", action="store_true")
     tr.set_defaults(func=cmd_train)
@@ -124,6 +131,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         resume=args.resume,
         progress=not args.no_progress,
         checkpoint_every=args.checkpoint_every,
+        lwr_speed_power=args.lwr_speed_power,
     )
     print(json.dumps(rep.__dict__, indent=1))
     return 0

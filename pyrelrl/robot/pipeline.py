@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import get_prolog
-from pyrelrl.errors import ConfigError
+from pyrelrl.errors import ConfigError, InputError
 from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.learn import (
     Domain,
@@ -249,8 +249,15 @@ def train_policy(
     progress: bool = True,
     checkpoint_every: int = 50,
     backend: str | None = None,
+    lwr_speed_power: float = 1.0,
 ) -> TrainReport:
-    """BC + Q seeding + rQ-learning on one map; writes the policy folder ``out``."""
+    """BC + Q seeding + rQ-learning on one map; writes the policy folder ``out``.
+
+    ``lwr_speed_power`` weighs the LWR registers by their trace's speed to that power (see
+    :func:`pyrelrl.robot.relational.build_lwr`); the discrete policy does not depend on it.
+    """
+    if not (math.isfinite(lwr_speed_power) and lwr_speed_power >= 0):
+        raise InputError(f"lwr_speed_power must be finite and >= 0, not {lwr_speed_power!r}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
@@ -296,7 +303,7 @@ def train_policy(
     )
     train_s = time.monotonic() - t1
     export_policy(domain, {kind: agent.q}, out)
-    lwr = build_lwr(domain, states, kind)
+    lwr = build_lwr(domain, states, kind, speed_power=lwr_speed_power)
     atomic_write_text(out / LWR_FILE, json.dumps(lwr_to_json(lwr)))
     hist = result.history
     last = hist[-100:]
@@ -331,6 +338,7 @@ def train_policy(
             "q_initial": -1.0,
             "seed_sweeps": SEED_SWEEPS,
             "max_steps": MAX_STEPS,
+            "lwr_speed_power": lwr_speed_power,
         },
         "report": report.__dict__,
     }

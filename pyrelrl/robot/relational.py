@@ -527,20 +527,26 @@ def metres_per_step(trace: Trace) -> float:
     return float(np.hypot(*np.diff(xy, axis=0).T).sum()) / len(trace.steps)
 
 
-def build_lwr(domain: Any, traces: Iterable[TraceStates], kind: str) -> LWRDatabase:
+def build_lwr(
+    domain: Any, traces: Iterable[TraceStates], kind: str, *, speed_power: float = 1.0
+) -> LWRDatabase:
     """The register database (r-state + action, features, (v, omega)) of the traces.
 
     Each register weighs its trace's metres per step, normalised to a mean of 1 over the
-    traces: each trace counts by the route it covers, not by how long it took (a slow
-    driver leaves more registers per metre; see :mod:`pyrelrl.learn.lwr`).
+    traces, to the power ``speed_power``. At 1 each trace counts by the route it covers,
+    not by how long it took (a slow driver leaves more registers per metre; see
+    :mod:`pyrelrl.learn.lwr`); above 1 the faster demonstrations count more, so that the
+    continuous policy drives like the faster drivers instead of like their average.
     """
+    if not (math.isfinite(speed_power) and speed_power >= 0):
+        raise ValueError(f"speed_power must be finite and >= 0, not {speed_power!r}")
     traces = list(traces)
     per = [metres_per_step(ts.trace) for ts in traces]
     moving = [p for p in per if p > 0]
     unit = float(np.mean(moving)) if moving else 1.0
     db = LWRDatabase(LWR_SCALE)
     for ts, p in zip(traces, per, strict=True):
-        w = p / unit if p > 0 else 1.0
+        w = (p / unit) ** speed_power if p > 0 else 1.0
         for term, snap, st in zip(ts.terms, ts.snaps, ts.trace.steps, strict=True):
             rs = domain.rstate(kind, term)
             db.add(lwr_key(rs, st.action), snap.lwr_features(), (st.v, st.omega), w)

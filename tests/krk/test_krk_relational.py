@@ -324,6 +324,63 @@ def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
     assert (rs, 900002) not in fb.values
 
 
+def _post_values(body: object, name: str) -> list[str]:
+    """The last arguments of the ``name`` goals of a clause body (conjunctions walked)."""
+    if not isinstance(body, Term):
+        return []
+    if body.name in (",", ":"):
+        return [v for a in body.args for v in _post_values(a, name)]
+    return [str(body.args[-1])] if body.name == name else []
+
+
+def test_squeeze_bonus_raises_exactly_the_r_actions_whose_postcondition_shrinks_the_box(
+    dom, tb5, tmp_path
+):
+    from pyrelrl.krk.learning import add_squeeze_bonus, quality_seed, with_optimal_ties
+    from pyrelrl.learn import QTable
+
+    path = tmp_path / "t.jsonl"
+    _trace(tb5, path, games=10)
+    games = with_optimal_ties(read_trace_games([path]), tb5)
+    clone_games(dom, games)
+    squeezes = dom.r_actions_with_post("box_change", "shrinks")
+    # Read back from the clauses themselves: r_action_post/3 agrees with the clause bodies.
+    checked = 0
+    for i in dom.r_action_ids(KIND):
+        res = dom.prolog.query_once(
+            t("clause", t("r_action", i, KIND, Var("S1"), Var("A"), Var("S2")), Var("B")),
+            module="krk",
+        )
+        if res is not None:
+            assert ("shrinks" in _post_values(res["B"], "box_change")) == (i in squeezes)
+            checked += 1
+    assert checked > len(squeezes) > 0
+    plain, bonus = QTable(-62.0), QTable(-62.0)
+    quality_seed(dom, plain, games, tb5)
+    quality_seed(dom, bonus, games, tb5)
+    assert add_squeeze_bonus(dom, plain, 0.0) == 0
+    n = add_squeeze_bonus(dom, bonus, 2.5)
+    assert plain.values.keys() == bonus.values.keys()
+    raised = {k for k in plain.values if bonus[k] != plain[k]}
+    assert len(raised) == n > 0 and raised == {k for k in plain.values if k[1] in squeezes}
+    assert all(bonus[k] == pytest.approx(plain[k] + 2.5) for k in raised)
+
+
+def test_reindex_and_r_action_post_answer_once(dom):
+    """reindex/0 once left a choice point that re-ran every caller's goal on backtracking,
+    so the first r_action_post/3 query in a fresh swipl answered each r-action twice."""
+    for goal in (
+        qualified("krk", "reindex"),
+        qualified("krk", t("r_action_post", 0, Var("F"), Var("V"))),
+    ):
+        res = dom.prolog.query_once(t("aggregate_all", "count", goal, Var("N")))
+        assert res is not None and res["N"] in (0, 1)
+    res = dom.prolog.query_once(
+        t("aggregate_all", "count", qualified("krk", t("index_size", Var("_"))), Var("N"))
+    )
+    assert res is not None and res["N"] == 1
+
+
 def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
     """relrl:best_fresh_action/6 is the Prolog side of avoid_revisits: with the successors
     of the best r-action's moves visited, it answers what Python's rule keeps and ranks

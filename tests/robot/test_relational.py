@@ -237,6 +237,12 @@ def test_build_lwr_weighs_registers_per_metre(prolog, map1) -> None:
     ps, pf = metres_per_step(slow), metres_per_step(fast)
     assert 0 < ps < pf
     assert sorted(ws) == pytest.approx([2 * ps / (ps + pf), 2 * pf / (ps + pf)], rel=1e-6)
+    # speed_power 3: the same per-trace weights cubed, so the fast trace counts far more.
+    cubed = build_lwr(d, states, "navigate", speed_power=3.0)
+    ws3 = sorted({round(w, 9) for v in cubed._w.values() for w in v})
+    assert ws3 == pytest.approx([w**3 for w in sorted(ws)], rel=1e-6)
+    with pytest.raises(ValueError, match="speed_power"):
+        build_lwr(d, states, "navigate", speed_power=-1.0)
 
 
 def test_blocked_lane_teacher() -> None:
