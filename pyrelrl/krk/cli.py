@@ -64,6 +64,12 @@ def register(subparsers: Any) -> None:
         help="added to the Q seed of r-actions that shrink the black king's box (default 2)",
     )
     p.add_argument(
+        "--grow-penalty",
+        type=float,
+        default=2.0,
+        help="subtracted from the Q seed of r-actions that let the box grow (default 2)",
+    )
+    p.add_argument(
         "--allow-revisits",
         action="store_true",
         help="let white move back into a position of the same game (default: avoided)",
@@ -167,6 +173,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         trace_games=args.trace_games,
         algorithm=args.algorithm,
         squeeze_bonus=args.squeeze_bonus,
+        grow_penalty=args.grow_penalty,
         eval_every=args.eval_every,
         checkpoint_every=args.checkpoint_every,
         avoid_revisits=not args.allow_revisits,

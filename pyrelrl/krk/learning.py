@@ -335,21 +335,30 @@ def quality_seed(
     return frames
 
 
-def add_squeeze_bonus(domain: KRKDomain, q: QTable, bonus: float) -> int:
-    """Add ``bonus`` to the seeded Q of every r-action whose postcondition says the black
-    king's box shrinks; returns the number of pairs raised.
+def add_box_change_prior(
+    domain: KRKDomain, q: QTable, squeeze_bonus: float, grow_penalty: float
+) -> tuple[int, int]:
+    """Add ``squeeze_bonus`` to the seeded Q of every r-action whose postcondition says the
+    black king's box shrinks and subtract ``grow_penalty`` from every one whose postcondition
+    says it grows; returns the numbers of pairs raised and lowered.
 
     On the training board a squeeze and a king approach are often about equally good
-    (``pyrelrl krk aliasing`` lists where); on larger boards, with a larger box, the squeeze
-    is the better one, so the bonus breaks those near-ties towards what transfers.
+    (``pyrelrl krk aliasing`` lists where), and so is a check that lets the box grow to drive
+    the black king from the centre; on larger boards, with a larger box, the squeeze is the
+    better move and the check gives ground away. The prior breaks those near-ties towards
+    what transfers.
     """
-    if not bonus:
-        return 0
-    squeezes = domain.r_actions_with_post("box_change", "shrinks")
-    raised = [key for key in q.values if key[1] in squeezes]
-    for key in raised:
-        q[key] = q[key] + bonus
-    return len(raised)
+
+    def shift(value: str, delta: float) -> int:
+        if not delta:
+            return 0
+        ids = domain.r_actions_with_post("box_change", value)
+        keys = [key for key in q.values if key[1] in ids]
+        for key in keys:
+            q[key] = q[key] + delta
+        return len(keys)
+
+    return shift("shrinks", squeeze_bonus), shift("grows", -grow_penalty)
 
 
 # --- evaluation -----------------------------------------------------------------------------
@@ -521,10 +530,12 @@ class TrainConfig:
     # abandoning the experts' choices for unexplored r-actions.
     seed_base: float = -60.0
     seed_scale: float = 50.0
-    # Added to the seeded Q of r-actions that shrink the black king's box: breaks the
-    # training board's near-ties between squeezing and approaching towards what transfers
-    # (over ten training seeds, 12x12 transfer 78.6% at 0, 84.0% at 2, 84.6% at 3).
+    # Added to the seeded Q of r-actions that shrink the black king's box, and subtracted
+    # from those that let it grow: breaks the training board's near-ties towards what
+    # transfers (ten training seeds, 12x12 mean: 78.6% with neither, 84.0% with the bonus
+    # alone, 88.2% with both; see domains/krk/README.md).
     squeeze_bonus: float = 2.0
+    grow_penalty: float = 2.0
     q_init: float = -1.0
     eval_every: int = 2000
     eval_positions: int = 300
@@ -649,7 +660,7 @@ def train_krk(
         raise InputError(
             f"seed_mode must be 'returns', 'preference' or 'quality', got {cfg.seed_mode!r}"
         )
-    add_squeeze_bonus(domain, q, cfg.squeeze_bonus)
+    add_box_change_prior(domain, q, cfg.squeeze_bonus, cfg.grow_penalty)
     curve: list[dict[str, Any]] = []
     start = 0
     if state is not None:

@@ -333,17 +333,18 @@ def _post_values(body: object, name: str) -> list[str]:
     return [str(body.args[-1])] if body.name == name else []
 
 
-def test_squeeze_bonus_raises_exactly_the_r_actions_whose_postcondition_shrinks_the_box(
+def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_so(
     dom, tb5, tmp_path
 ):
-    from pyrelrl.krk.learning import add_squeeze_bonus, quality_seed, with_optimal_ties
+    from pyrelrl.krk.learning import add_box_change_prior, quality_seed, with_optimal_ties
     from pyrelrl.learn import QTable
 
     path = tmp_path / "t.jsonl"
     _trace(tb5, path, games=10)
     games = with_optimal_ties(read_trace_games([path]), tb5)
     clone_games(dom, games)
-    squeezes = dom.r_actions_with_post("box_change", "shrinks")
+    shrinks = dom.r_actions_with_post("box_change", "shrinks")
+    grows = dom.r_actions_with_post("box_change", "grows")
     # Read back from the clauses themselves: r_action_post/3 agrees with the clause bodies.
     checked = 0
     for i in dom.r_action_ids(KIND):
@@ -352,18 +353,21 @@ def test_squeeze_bonus_raises_exactly_the_r_actions_whose_postcondition_shrinks_
             module="krk",
         )
         if res is not None:
-            assert ("shrinks" in _post_values(res["B"], "box_change")) == (i in squeezes)
+            values = _post_values(res["B"], "box_change")
+            assert ("shrinks" in values, "grows" in values) == (i in shrinks, i in grows)
             checked += 1
-    assert checked > len(squeezes) > 0
-    plain, bonus = QTable(-62.0), QTable(-62.0)
+    assert checked > len(shrinks) + len(grows) and shrinks and grows
+    plain, prior = QTable(-62.0), QTable(-62.0)
     quality_seed(dom, plain, games, tb5)
-    quality_seed(dom, bonus, games, tb5)
-    assert add_squeeze_bonus(dom, plain, 0.0) == 0
-    n = add_squeeze_bonus(dom, bonus, 2.5)
-    assert plain.values.keys() == bonus.values.keys()
-    raised = {k for k in plain.values if bonus[k] != plain[k]}
-    assert len(raised) == n > 0 and raised == {k for k in plain.values if k[1] in squeezes}
-    assert all(bonus[k] == pytest.approx(plain[k] + 2.5) for k in raised)
+    quality_seed(dom, prior, games, tb5)
+    assert add_box_change_prior(dom, plain, 0.0, 0.0) == (0, 0)
+    up, down = add_box_change_prior(dom, prior, 2.5, 1.5)
+    assert plain.values.keys() == prior.values.keys()
+    for key, v in plain.values.items():
+        delta = 2.5 if key[1] in shrinks else -1.5 if key[1] in grows else 0.0
+        assert prior[key] == pytest.approx(v + delta)
+    assert up == sum(k[1] in shrinks for k in plain.values) > 0
+    assert down == sum(k[1] in grows for k in plain.values) > 0
 
 
 def test_reindex_and_r_action_post_answer_once(dom):
