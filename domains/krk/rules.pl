@@ -596,6 +596,12 @@ r_action_post(Id, F, V) :-
     nth1(I, PFs, F),
     nth1(I, Key, V).
 
+%!  r_action_piece(?Id, ?Piece) is nondet.
+%   The piece (king or rook) that induced r-action Id moves.
+r_action_piece(Id, P) :-
+    ensure_index,
+    r_sig(_, _, P, _, Id).
+
 post_val(S1, S2, F, V) :- call(F, S1, S2, V), !.
 
 %!  move_signature(+State, +Move, -Post) is det.

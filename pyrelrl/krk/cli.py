@@ -116,6 +116,22 @@ def register(subparsers: Any) -> None:
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_aliasing)
 
+    p = sub.add_parser(
+        "waste",
+        help="per (r-state, r-action), the moves the policy's own games waste, as eval plays them",
+    )
+    p.add_argument("--policy", type=Path, default=None, help="policy folder (default: shipped)")
+    p.add_argument("--size", type=_size, default=12)
+    p.add_argument("--positions", type=int, default=500, help="sampled won start positions")
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument(
+        "--after", type=int, default=25, help="count picks after this move of lost games"
+    )
+    p.add_argument("--top", type=int, default=20, help="pairs to report")
+    p.add_argument("--json", type=Path, default=None)
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=cmd_waste)
+
 
 def cmd_tablebase(args: argparse.Namespace) -> int:
     """Build (or load the cached) tablebase; write CSV and/or print the summary."""
@@ -265,5 +281,51 @@ def cmd_aliasing(args: argparse.Namespace) -> int:
         print(
             f"{r['cost']:6.3f} {r['target_share']:6.1%} {r['target_loss']:7.2f} {tl:>7} "
             f"{r['target_pick']!s:>5} {r['target_best']!s:>5}  {r['rstate']}"
+        )
+    return 0
+
+
+def cmd_waste(args: argparse.Namespace) -> int:
+    """Print (and write) the (r-state, r-action) pairs whose moves waste most in greedy play."""
+    from pyrelrl.krk.learning import GameLog, evaluate, load_policy
+    from pyrelrl.krk.onpolicy import waste_report
+    from pyrelrl.krk.tablebase import Tablebase
+
+    if args.positions < 1 or args.top < 1 or args.after < 0:
+        raise InputError("--positions and --top must be positive and --after not negative")
+    folder = args.policy or domain_dir("krk") / "policies" / "default"
+    domain, q = load_policy(folder)
+    tb = Tablebase.load_or_build(args.size)
+    logs: list[GameLog] = []
+    res = evaluate(
+        domain,
+        q,
+        tb,
+        positions=args.positions,
+        seed=args.seed,
+        progress=not args.quiet,
+        record=logs,
+    )
+    rep = waste_report(logs, tb, domain, after=args.after, top=args.top)
+    rep = {"policy": str(folder), "seed": args.seed, "mate_rate": res.mate_rate} | rep
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(rep, indent=1) + "\n")
+    n = args.size
+    print(
+        f"{n}x{n}, {rep['games']} games: mate rate {res.mate_rate:.1%}, "
+        f"outcomes {rep['outcomes']}; "
+        f"{rep['waste_per_move']:.3f} moves wasted per move ({rep['excess'] / rep['moves']:.3f} "
+        f"beyond the best offered r-action); the {len(rep['rows'])} rows below "
+        f"make {rep['late_lost_share_of_rows']:.1%} of the {rep['late_lost_moves']} moves "
+        f"after move {args.after} of lost games"
+    )
+    print(
+        f"{'waste':>7} {'excess':>7} {'picks':>6} {'late':>5} {'id':>7}  r-action (best) / r-state"
+    )
+    for r in rep["rows"]:
+        print(
+            f"{r['waste']:7.1f} {r['excess']:7.1f} {r['picks']:6d} {r['late_lost_picks']:5d} "
+            f"{r['r_action']:7d}  {r['label']}  (best {r['best']}: {r['best_label']})\n"
+            f"{'':38}{r['rstate']}"
         )
     return 0

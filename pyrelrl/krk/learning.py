@@ -389,6 +389,44 @@ class EvalResult:
         return asdict(self)
 
 
+@dataclass
+class GameLog:
+    """One greedy game: its start, white's moves with the r-state and r-action of each, and
+    how it ended (``mate``, ``stalemate``, ``rook_captured``, ``timeout`` or ``stuck``)."""
+
+    start: Position
+    weight: int
+    moves: list[tuple[Position, Move, Any, int]]
+    outcome: str
+
+
+@dataclass
+class _RecordingAgent(RQLearning):
+    """Greedy play that remembers the r-state and r-action behind every move."""
+
+    picks: list[tuple[Any, int]] = field(default_factory=list)
+
+    def start(self, s, ids, rng):  # type: ignore[no-untyped-def]
+        return self._keep(s, super().start(s, ids, rng))
+
+    def step(self, r, s2, ids2, done, rng):  # type: ignore[no-untyped-def]
+        return self._keep(s2, super().step(r, s2, ids2, done, rng))
+
+    def _keep(self, s: Any, a: int | None) -> int | None:
+        if a is not None:
+            self.picks.append((s, a))
+        return a
+
+    def game_log(
+        self, start: Position, weight: int, plies: Sequence[tuple[Position, Move]], res: Any
+    ) -> GameLog:
+        """The game just played (and forget its picks)."""
+        outcome = "stuck" if any(res.no_action.values()) else res.info.get("outcome", TIMEOUT)
+        moves = [(p, m, s, a) for (p, m), (s, a) in zip(plies, self.picks, strict=True)]
+        self.picks = []
+        return GameLog(start, weight, moves, outcome)
+
+
 def canonical_won_positions(tb: Tablebase) -> list[tuple[Position, int]]:
     """One won white-to-move position per symmetry class, with the class size."""
     board = tb.board
@@ -431,8 +469,11 @@ def evaluate(
     progress: bool = False,
     starts: list[tuple[Position, int]] | None = None,
     avoid_revisits: bool = True,
+    record: list[GameLog] | None = None,
 ) -> EvalResult:
     """Play the greedy policy of ``q`` (uniform among an r-action's moves) from won starts.
+
+    With ``record``, one :class:`GameLog` per game is appended to it.
 
     With ``avoid_revisits`` white never plays a move back into a position of the same game
     while the applicable r-actions offer another one.
@@ -440,7 +481,7 @@ def evaluate(
     t0 = time.perf_counter()
     starts = starts if starts is not None else eval_positions(tb, positions, seed)
     env = KRKEnv(tb, defence=defence, max_moves=max_moves)
-    agent = RQLearning(q=q, epsilon=0.0)
+    agent = _RecordingAgent(q=q, epsilon=0.0)
     agent.learning = False
     total_w = mates_w = draws = timeouts = stuck = 0
     ratios: list[tuple[float, int]] = []
@@ -462,6 +503,10 @@ def evaluate(
         )
         total_w += w
         info = res.info
+        white = [(p.position, p.move) for p in env.game.history if p.position.stm == "w"]
+        log = agent.game_log(pos, w, white, res)
+        if record is not None:
+            record.append(log)
         if res.no_action[KIND]:
             stuck += w
         elif info.get("outcome") == MATE:

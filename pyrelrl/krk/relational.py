@@ -8,7 +8,7 @@ white move the term ``move(Piece, sq(F, R), sq(F, R))``.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -144,6 +144,28 @@ class KRKDomain(Domain):
         )
         assert res is not None
         return frozenset(int(i) for i in res["Ids"])
+
+    def r_action_posts(self, ids: Iterable[int]) -> dict[int, tuple[str, dict[str, str]]]:
+        """Per induced r-action of ``ids``, the piece it moves and its postcondition (feature
+        -> required value); r-actions without a signature row (hand-written, fallback) are
+        left out."""
+        out: dict[int, tuple[str, dict[str, str]]] = {}
+        for rid in ids:
+            res = self.prolog.query_once(
+                t(
+                    ",",
+                    qualified(self.module, t("r_action_piece", rid, Var("P"))),
+                    t(
+                        "findall",
+                        [Var("F"), Var("V")],
+                        qualified(self.module, t("r_action_post", rid, Var("F"), Var("V"))),
+                        Var("Rows"),
+                    ),
+                )
+            )
+            if res is not None:
+                out[rid] = (str(res["P"]), {str(f): str(v) for f, v in res["Rows"]})
+        return out
 
     def _move(self, code: int) -> Term:
         m = self._codes.get(code)

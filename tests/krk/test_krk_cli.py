@@ -247,6 +247,50 @@ def test_aliasing_reports_where_the_pick_wastes_moves(tmp_path, capsys):
         run(*args[:-1], "0", "--quiet")
 
 
+def test_recorded_games_are_the_evaluated_ones_and_their_waste_adds_up(tb8):
+    """Recording changes no game; against optimal defence a mated game's wasted moves sum to
+    its length beyond the start's dtm; no pick is better than the best offered r-action."""
+    from pyrelrl.krk.learning import GameLog, load_policy, move_delta
+    from pyrelrl.krk.onpolicy import LOSS, waste_report
+
+    d, q = load_policy(POLICY)
+    logs: list[GameLog] = []
+    plain = evaluate(d, q, tb8, positions=40, seed=5)
+    recorded = evaluate(d, q, tb8, positions=40, seed=5, record=logs)
+    assert replace(recorded, seconds=0.0) == replace(plain, seconds=0.0)
+    assert len(logs) == 40 and sum(g.outcome == "mate" for g in logs) == 40 * plain.mate_rate
+    for g in logs:
+        assert g.moves[0][0] == g.start and len({m[3] for m in g.moves}) >= 1
+        if g.outcome == "mate":
+            waste = sum(move_delta(tb8, p, m, LOSS) for p, m, _, _ in g.moves)
+            assert waste == len(g.moves) - tb8.dtm(g.start)
+    rep = waste_report(logs, tb8, d, after=5, top=8)
+    assert rep["moves"] == sum(len(g.moves) for g in logs)
+    assert rep["waste"] == pytest.approx(
+        plain.mean_moves * 40 - sum(tb8.dtm(g.start) for g in logs)
+    )
+    rows = rep["rows"]
+    assert [r["waste"] for r in rows] == sorted((r["waste"] for r in rows), reverse=True)
+    assert all(r["excess"] >= 0.0 and r["picks"] > 0 for r in rows)
+    assert rep["excess"] >= sum(r["excess"] for r in rows) - 1e-9
+
+
+def test_waste_command_writes_its_report(tmp_path, capsys):
+    out = tmp_path / "waste.json"
+    args = ["krk", "waste", "--size", "6", "--positions", "60", "--after", "3"]
+    assert run(*args, "--top", "4", "--json", str(out), "--quiet") == 0
+    rep = json.loads(out.read_text())
+    assert rep["size"] == 6 and rep["games"] == 60 and rep["after"] == 3
+    assert sum(rep["outcomes"].values()) == 60 and 0.0 <= rep["mate_rate"] <= 1.0
+    assert 0 < len(rep["rows"]) <= 4
+    for r in rep["rows"]:
+        assert r["label"].startswith(("king: ", "rook: ", "fallback ", "hand-written"))
+        assert r["best"] is not None and r["best_label"]
+    assert "r-action (best) / r-state" in capsys.readouterr().out
+    with pytest.raises(InputError):
+        run(*args[:-2], "--after", "-1", "--quiet")
+
+
 def test_aliasing_loss_is_lower_for_the_learned_picks_than_for_arbitrary_ones(tb8):
     """On its own training board the learned Q-table picks better r-actions than one that
     rates every r-action the same (so the lowest id is picked)."""

@@ -347,6 +347,7 @@ def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_s
     grows = dom.r_actions_with_post("box_change", "grows")
     # Read back from the clauses themselves: r_action_post/3 agrees with the clause bodies.
     checked = 0
+    posts = dom.r_action_posts(dom.r_action_ids(KIND))
     for i in dom.r_action_ids(KIND):
         res = dom.prolog.query_once(
             t("clause", t("r_action", i, KIND, Var("S1"), Var("A"), Var("S2")), Var("B")),
@@ -355,6 +356,12 @@ def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_s
         if res is not None:
             values = _post_values(res["B"], "box_change")
             assert ("shrinks" in values, "grows" in values) == (i in shrinks, i in grows)
+            # Only induced r-actions (ids 1..) have a signature row, and so a piece and post.
+            assert (i in posts) == bool(values) == (0 < i < 900001)
+            if values:
+                piece, post = posts[i]
+                assert [post["box_change"]] == values and piece == str(res["A"].args[0])
+                assert {"outcome", "box_change", "kings_change"} <= post.keys()
             checked += 1
     assert checked > len(shrinks) + len(grows) and shrinks and grows
     plain, prior = QTable(-62.0), QTable(-62.0)
