@@ -3,7 +3,11 @@
 Writes ``benchmarks/results/krk.json`` (learning curves, episodes to 90% mate rate, the
 transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.png``.
 
-    scripts/run python benchmarks/krk.py [--episodes 20000] [--flat-episodes 200000]
+    scripts/run python benchmarks/krk.py [--episodes 3000] [--flat-episodes 200000] [--workers 2]
+
+Ten training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker
+processes, since a single seed's rate on the larger boards says little (about 25 min on
+2 cores).
 """
 
 from __future__ import annotations
@@ -11,7 +15,9 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from dataclasses import replace
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, replace
+from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +29,7 @@ from pyrelrl.krk.learning import (
     TrainConfig,
     eval_positions,
     evaluate,
+    load_policy,
     train_krk,
 )
 from pyrelrl.krk.relational import KIND, position_term
@@ -107,7 +114,7 @@ SIZES = range(5, 13)
 
 
 def transfer_table(
-    domain: Any, q: Any, tb8: Tablebase, positions: int, seed: int
+    domain: Any, q: Any, tb8: Tablebase, positions: int, seed: int, seed_label: int
 ) -> list[dict[str, Any]]:
     """The policy, learned on 8x8, on every board size 5..12 without relearning."""
     rows = []
@@ -115,8 +122,24 @@ def transfer_table(
         tb = tb8 if n == 8 else Tablebase.load_or_build(n)
         r = evaluate(domain, q, tb, positions=positions, seed=seed)
         rows.append(r.to_json())
-        print(f"{n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}", flush=True)
+        print(
+            f"seed {seed_label}, {n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}",
+            flush=True,
+        )
     return rows
+
+
+def train_and_transfer(
+    cfg: TrainConfig, policy_dir: Path, positions: int, eval_seed: int
+) -> dict[str, Any]:
+    """One training seed (run in a worker process): its report and its transfer table."""
+    tb8 = Tablebase.load_or_build(8)
+    domain, q, rep = train_krk(cfg, policy_dir, tb=tb8, progress=False)
+    return {
+        "report": asdict(rep),
+        "r_states_in_q": len(q.rstates()),
+        "transfer": transfer_table(domain, q, tb8, positions, eval_seed, cfg.seed),
+    }
 
 
 def main() -> None:
@@ -130,8 +153,11 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument(
         "--extra-seeds",
-        default="1,2,3,4",
+        default="1,2,3,4,5,6,7,8,9",
         help="training seeds whose transfer tables are reported too ('' for none)",
+    )
+    ap.add_argument(
+        "--workers", type=int, default=2, help="training seeds run in parallel processes"
     )
     ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
     ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
@@ -155,16 +181,32 @@ def main() -> None:
         eval_every=args.eval_every,
         eval_positions=args.eval_positions,
     )
-    domain, q, rep = train_krk(cfg, args.policy_dir, tb=tb8, log=print)
-    rel_curve = rep.curve
-    transfer = transfer_table(domain, q, tb8, args.transfer_positions, args.seed + 11)
+    extras = [int(x) for x in args.extra_seeds.split(",") if x.strip()]
+    jobs = [(cfg, args.policy_dir)] + [
+        (replace(cfg, seed=x, eval_every=0), args.policy_dir / f"seed{x}") for x in extras
+    ]
+    # One Prolog engine per process: spawn, never fork a process that may hold one.
+    with ProcessPoolExecutor(args.workers, mp_context=get_context("spawn")) as pool:
+        futures = [
+            pool.submit(train_and_transfer, c, d, args.transfer_positions, args.seed + 11)
+            for c, d in jobs
+        ]
+        runs = []
+        for (c, _), f in zip(jobs, futures, strict=True):
+            runs.append(f.result())
+            rates = " ".join(f"{r['mate_rate']:.3f}" for r in runs[-1]["transfer"])
+            print(f"seed {c.seed}: transfer 5..12 {rates}", flush=True)
+    main_run = runs[0]
+    rep = main_run["report"]
+    rel_curve = rep["curve"]
+    transfer = main_run["transfer"]
     # The larger boards move by several points with the training seed alone.
-    by_seed = {str(args.seed): [r["mate_rate"] for r in transfer]}
-    for extra in [int(x) for x in args.extra_seeds.split(",") if x.strip()]:
-        cfg_x = replace(cfg, seed=extra, eval_every=0)
-        d_x, q_x, _ = train_krk(cfg_x, args.policy_dir / f"seed{extra}", tb=tb8, progress=False)
-        rows = transfer_table(d_x, q_x, tb8, args.transfer_positions, args.seed + 11)
-        by_seed[str(extra)] = [r["mate_rate"] for r in rows]
+    by_seed = {
+        str(c.seed): [r["mate_rate"] for r in run["transfer"]]
+        for (c, _), run in zip(jobs, runs, strict=True)
+    }
+    # Measured here, with no training running beside it.
+    domain, _ = load_policy(args.policy_dir)
     cost = bridge_cost(domain, tb8)
     starts = eval_positions(tb8, args.eval_positions, args.seed + 1)
     flat, flat_s = flat_curve(
@@ -173,10 +215,10 @@ def main() -> None:
     rel90 = first_reaching(rel_curve, 0.9)
     flat90 = first_reaching(flat, 0.9)
     result = {
-        "config": rep.config,
-        "clone": rep.clone,
-        "r_states_in_q": len(q.rstates()),
-        "train_seconds": rep.train_seconds,
+        "config": rep["config"],
+        "clone": rep["clone"],
+        "r_states_in_q": main_run["r_states_in_q"],
+        "train_seconds": rep["train_seconds"],
         "relational_curve": rel_curve,
         "flat_curve": flat,
         "flat_seconds": flat_s,

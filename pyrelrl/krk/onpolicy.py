@@ -73,7 +73,7 @@ def waste_report(
             w = move_delta(tb, pos, move, LOSS) * g.weight
             _, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
             value = r_action_wastes(tb, pos, offered(app, last), LOSS)
-            best = min(value, key=lambda i: (value[i], i))
+            best = min(value, key=lambda j: (value[j], j))
             row.excess += (value.get(rid, value[best]) - value[best]) * g.weight
             row.bests[best] = row.bests.get(best, 0) + g.weight
             row.picks += g.weight

@@ -7,6 +7,7 @@ import csv
 import json
 import shutil
 import subprocess
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -258,12 +259,11 @@ def test_recorded_games_are_the_evaluated_ones_and_their_waste_adds_up(tb8):
     plain = evaluate(d, q, tb8, positions=40, seed=5)
     recorded = evaluate(d, q, tb8, positions=40, seed=5, record=logs)
     assert replace(recorded, seconds=0.0) == replace(plain, seconds=0.0)
-    assert len(logs) == 40 and sum(g.outcome == "mate" for g in logs) == 40 * plain.mate_rate
+    assert plain.mate_rate == 1.0 and [g.outcome for g in logs] == ["mate"] * 40
     for g in logs:
-        assert g.moves[0][0] == g.start and len({m[3] for m in g.moves}) >= 1
-        if g.outcome == "mate":
-            waste = sum(move_delta(tb8, p, m, LOSS) for p, m, _, _ in g.moves)
-            assert waste == len(g.moves) - tb8.dtm(g.start)
+        assert g.moves[0][0] == g.start
+        waste = sum(move_delta(tb8, p, m, LOSS) for p, m, _, _ in g.moves)
+        assert waste == len(g.moves) - tb8.dtm(g.start)
     rep = waste_report(logs, tb8, d, after=5, top=8)
     assert rep["moves"] == sum(len(g.moves) for g in logs)
     assert rep["waste"] == pytest.approx(
@@ -304,3 +304,28 @@ def test_aliasing_loss_is_lower_for_the_learned_picks_than_for_arbitrary_ones(tb
     assert sum(r.positions for r in learned.values()) == 300
     # Measured: 126 against 253 wasted moves.
     assert sum(r.loss for r in learned.values()) < 0.75 * sum(r.loss for r in arbitrary.values())
+
+
+@pytest.mark.slow
+def test_benchmark_trains_its_seeds_in_worker_processes(tmp_path):
+    """A miniature benchmarks/krk.py run: two seeds in two spawned workers, each with its
+    own Prolog engine, and the flat baseline after them."""
+    out = tmp_path / "krk.json"
+    subprocess.run(
+        [
+            sys.executable,
+            str(Path(__file__).resolve().parents[2] / "benchmarks" / "krk.py"),
+            *("--episodes", "40", "--trace-games", "40", "--flat-episodes", "100"),
+            *("--eval-every", "20", "--eval-positions", "20", "--transfer-positions", "4"),
+            *("--extra-seeds", "1", "--out", str(out), "--policy-dir", str(tmp_path / "pol")),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    rep = json.loads(out.read_text())
+    by_seed = rep["transfer_mate_rate_by_training_seed"]
+    assert sorted(by_seed) == ["0", "1"] and all(len(v) == 8 for v in by_seed.values())
+    assert [p["episode"] for p in rep["relational_curve"]] == [0, 20, 40]
+    assert rep["config"]["seed"] == 0 and rep["bridge"]["fast_index_us_per_step"] > 0
+    assert (tmp_path / "pol" / "seed1" / "qtable.json").is_file()
+    assert (tmp_path / "krk_curves.png").is_file()
