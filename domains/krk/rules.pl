@@ -365,9 +365,10 @@ r_action(0, krk, S1, move(rook, From, To), S2) :-
 % --- the fallback's move classes (used by fallback.pl) --------------------------------
 
 %!  fallback_class(+State, -Class) is det.
-%   The first class (mate, squeeze, approach, hold, safe) that some legal move of State fits.
+%   The first class (mate, squeeze, approach, guard, hold, safe) that some legal move of
+%   State fits.
 fallback_class(S1, Class) :-
-    member(Class, [mate, squeeze, approach, hold, safe]),
+    member(Class, [mate, squeeze, approach, guard, hold, safe]),
     once(( transition(krk, S1, M, S2), fallback_fits(Class, S1, M, S2) )),
     !.
 fallback_class(_, none).
@@ -379,6 +380,18 @@ fallback_fits(squeeze, S1, move(rook, _, _), S2) :-
     safe_after(S1, S2), box_change(S1, S2, shrinks), rook_holds(S2).
 fallback_fits(approach, S1, move(king, _, _), S2) :-
     safe_after(S1, S2), kings_change(S1, S2, closer), box_change(S1, S2, C), C \== grows.
+% guard: when the rook cannot squeeze safely and the kings cannot come closer (two apart,
+% say), bring the white king nearer the rook, so that it guards the next squeeze, without
+% giving anything back. Before it, hold played any such move, and the kings could circle
+% each other in the middle of a large box: in 500 10x10 games of training seed 5 the
+% fallback's moves in one such r-state wasted 527 moves, and 94.0% were mated (96.6% with
+% guard and the same Q-table; `pyrelrl krk waste` found it).
+fallback_fits(guard, S1, move(king, _, _), S2) :-
+    safe_after(S1, S2),
+    box_change(S1, S2, C), C \== grows,
+    kings_change(S1, S2, K), K \== farther,
+    S1 = krk(_, WK1, WR, _), S2 = krk(_, WK2, _, _),
+    cheb(WK1, WR, D1), cheb(WK2, WR, D2), D2 < D1.
 % hold: give nothing back when neither squeezing nor approaching is possible (the kings two
 % apart, say). Without it the last class was any safe move, and a precondition-free policy
 % of these classes mated in 1% of 12x12 games instead of 38%.

@@ -213,14 +213,15 @@ def test_env_knows_which_moves_lead_back():
 
 
 def test_avoiding_revisits_breaks_the_shipped_policys_loops(tmp_path):
-    """On 10x10 the bare greedy policy loops in aliased r-states; never moving back into a
-    position of the same game, while another move is on offer, turns those games into mates."""
+    """On 12x12 the bare greedy policy loops in aliased r-states; never moving back into a
+    position of the same game, while another move is on offer, turns those games into mates
+    (measured: 12 timeouts of 100 against 2)."""
     from pyrelrl.krk.learning import load_policy
 
     d, q = load_policy(POLICY)
-    tb = Tablebase.load_or_build(10)
-    bare = evaluate(d, q, tb, positions=150, seed=11, avoid_revisits=False)
-    fresh = evaluate(d, q, tb, positions=150, seed=11)
+    tb = Tablebase.load_or_build(12)
+    bare = evaluate(d, q, tb, positions=100, seed=11, avoid_revisits=False)
+    fresh = evaluate(d, q, tb, positions=100, seed=11)
     assert fresh.extra["avoid_revisits"] and not bare.extra["avoid_revisits"]
     assert bare.timeouts > 0
     assert fresh.timeouts < bare.timeouts and fresh.mate_rate > bare.mate_rate

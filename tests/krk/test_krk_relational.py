@@ -211,19 +211,30 @@ def test_consistency_on_sampled_positions(dom, tb5, tmp_path):
     assert all(0 < v.applicable < v.instances for v in violations)
 
 
-def test_fallback_holds_when_it_can_neither_squeeze_nor_approach(dom):
-    """White king e3, rook d4 (protected), black king e5 next to it: every shrinking rook
-    move would land on the black king's line, and the kings cannot come closer. The
-    fallback then plays its hold class, the one safe move that neither lets the box grow nor
-    takes the kings apart (Kd3; Kf3 leaves the rook hanging), not any safe move."""
+@pytest.mark.parametrize(
+    ("squares", "cls", "to"),
+    [
+        # Rook d4 guarded, black king e5 next to it: every shrinking rook move would land on
+        # the black king's line, the kings cannot come closer and the white king already
+        # stands next to its rook, so hold: the one safe move that neither lets the box grow
+        # nor takes the kings apart (Kf3 leaves the rook hanging).
+        (("e3", "d4", "e5"), "hold", "d3"),
+        # Both shrinking rook moves (Re6, Rf4) leave the rook unguarded within the black
+        # king's reach and the kings, two apart, cannot come closer, so guard: the king
+        # move towards the rook that keeps the kings two apart (Kc4, Kc5 touch the black king).
+        (("b4", "f6", "d5"), "guard", "c3"),
+    ],
+)
+def test_fallback_neither_squeezes_nor_approaches_where_it_cannot(dom, squares, cls, to):
+    """The fallback's later classes each give one king move here, never any safe move."""
     dom.consult_extra(fallback_path())
-    s = P("e3", "d4", "e5")
-    cls = dom.prolog.query_once(t("fallback_class", s, Var("C")), module="krk")["C"]
-    assert str(cls) == "hold"
+    s = P(*squares)
+    got = dom.prolog.query_once(t("fallback_class", s, Var("C")), module="krk")["C"]
+    assert str(got) == cls
     _, app = dom.rstate_and_actions(KIND, s)
     b = Board.of(8)
-    assert [term_move(m) for m in app[900001]] == [Move("king", b.parse("e3"), b.parse("d3"))]
-    assert len(app[900002]) > 1  # the safe moves the old last class would have offered
+    assert [term_move(m) for m in app[900001]] == [Move("king", b.parse(squares[0]), b.parse(to))]
+    assert len(app[900002]) > 1  # the safe moves a last "any safe move" class would offer
 
 
 def test_fallback_squeezes_only_where_the_rook_stays_out_of_reach(dom):
