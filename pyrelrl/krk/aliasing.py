@@ -16,15 +16,12 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from pyrelrl.engine.terms import show
-from pyrelrl.krk.learning import eval_positions, r_action_wastes
+from pyrelrl.krk.learning import LOSS, eval_positions, r_action_wastes
 from pyrelrl.krk.relational import KIND, KRKDomain, position_term
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn import QTable
 from pyrelrl.learn.loop import offered
 from pyrelrl.progress import Progress
-
-#: A move that throws the win away counts as this many wasted moves (as in quality seeding).
-LOSS = 30.0
 
 
 @dataclass

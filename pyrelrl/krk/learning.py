@@ -259,6 +259,9 @@ def preference_seed(
 
 FALLBACK_MIN_ID = 900001
 
+#: Wasted moves charged for a move that throws the win away (stalemate, rook lost).
+LOSS = 30.0
+
 
 def move_delta(tb: Tablebase, pos: Position, move: Move, loss: float) -> float:
     """White moves a move wastes against optimal defence (0 for an optimal move), from the
@@ -301,7 +304,7 @@ def quality_seed(
     *,
     base: float = -60.0,
     scale: float = 50.0,
-    loss: float = 30.0,
+    loss: float = LOSS,
 ) -> int:
     """Q seeding from the tablebase expert's judgement of every applicable r-action.
 
@@ -481,7 +484,7 @@ def evaluate(
     t0 = time.perf_counter()
     starts = starts if starts is not None else eval_positions(tb, positions, seed)
     env = KRKEnv(tb, defence=defence, max_moves=max_moves)
-    agent = _RecordingAgent(q=q, epsilon=0.0)
+    agent = RQLearning(q=q, epsilon=0.0) if record is None else _RecordingAgent(q=q, epsilon=0.0)
     agent.learning = False
     total_w = mates_w = draws = timeouts = stuck = 0
     ratios: list[tuple[float, int]] = []
@@ -503,10 +506,9 @@ def evaluate(
         )
         total_w += w
         info = res.info
-        white = [(p.position, p.move) for p in env.game.history if p.position.stm == "w"]
-        log = agent.game_log(pos, w, white, res)
-        if record is not None:
-            record.append(log)
+        if isinstance(agent, _RecordingAgent) and record is not None:
+            white = [(p.position, p.move) for p in env.game.history if p.position.stm == "w"]
+            record.append(agent.game_log(pos, w, white, res))
         if res.no_action[KIND]:
             stuck += w
         elif info.get("outcome") == MATE:

@@ -16,13 +16,10 @@ from typing import Any
 
 from pyrelrl.engine.terms import show
 from pyrelrl.krk.game import MATE
-from pyrelrl.krk.learning import FALLBACK_MIN_ID, GameLog, move_delta, r_action_wastes
+from pyrelrl.krk.learning import FALLBACK_MIN_ID, LOSS, GameLog, move_delta, r_action_wastes
 from pyrelrl.krk.relational import KIND, KRKDomain, position_term
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn.loop import offered
-
-#: A move that throws the win away counts as this many wasted moves (as in quality seeding).
-LOSS = 30.0
 
 
 @dataclass

@@ -252,8 +252,8 @@ def test_aliasing_reports_where_the_pick_wastes_moves(tmp_path, capsys):
 def test_recorded_games_are_the_evaluated_ones_and_their_waste_adds_up(tb8):
     """Recording changes no game; against optimal defence a mated game's wasted moves sum to
     its length beyond the start's dtm; no pick is better than the best offered r-action."""
-    from pyrelrl.krk.learning import GameLog, load_policy, move_delta
-    from pyrelrl.krk.onpolicy import LOSS, waste_report
+    from pyrelrl.krk.learning import LOSS, GameLog, load_policy, move_delta
+    from pyrelrl.krk.onpolicy import waste_report
 
     d, q = load_policy(POLICY)
     logs: list[GameLog] = []
