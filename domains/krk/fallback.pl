@@ -6,11 +6,12 @@
 %  sensible move instead of none; elsewhere it competes by its Q-value, seeded and learned
 %  like every r-action's. It has no preconditions. Its instantiations are the moves
 %  of the first non-empty class, in order: mates; safe rook moves that shrink the black
-%  king's box and leave the rook beyond the black king's next step or guarded; safe king
-%  moves that bring the kings closer without letting the box grow; safe king moves that
-%  bring the white king nearer its rook, neither letting the box grow nor taking the kings
-%  apart; safe moves that do neither of those two; any safe move (safe = the rook is not
-%  left hanging and black is not stalemated).
+%  king's box and leave the rook beyond the black king's next step, guarded, or where the
+%  white king can guard it after that step; safe king moves that bring the kings closer
+%  without letting the box grow; safe king moves that bring the white king nearer its rook,
+%  neither letting the box grow nor taking the kings apart; safe moves that do neither of
+%  those two; any safe move (safe = the rook is not left hanging and black is not
+%  stalemated).
 %
 %  r-action 900002, every safe move, is a last resort: it is offered only when no other
 %  r-action is, which with avoid_revisits means when every instance of the others leads back

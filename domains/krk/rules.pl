@@ -410,16 +410,34 @@ safe_after(S1, S2) :- outcome(S1, S2, O), safe_outcome(O).
 safe_outcome(O) :- O \== hanging, O \== stalemate.
 
 %!  rook_holds(+State) is semidet.
-%   The black king (to move) cannot attack the rook with its next step, or the white king
-%   guards the rook. A squeeze that the black king can answer by attacking the rook makes it
-%   run and gives the box back: with squeezes like that, the precondition-free fallback
-%   alone mated in 38% of 12x12 games; with this test, 70%.
+%   The black king (to move) cannot attack the rook with its next step, the white king
+%   guards the rook, or it can guard it after any such step. A squeeze that the black king
+%   can answer by attacking the rook makes it run and gives the box back: with squeezes like
+%   that, the precondition-free fallback alone mated in 38% of 12x12 games; with the first
+%   two tests, 70% (in an older fallback). The third admits squeezes that end two squares
+%   from the black king with the white king at hand, often the optimal move (Kb3 Rc4 / ke6:
+%   Rd4 and Rc5, and Ke5 is met by Kc3), which the first two refused. With it the fallback
+%   alone mates 63.6% of 12x12 games instead of 55.4%, and ten training seeds 91.2% on
+%   average instead of 87.8%.
 rook_holds(S) :-
     S = krk(_, _, WR, BK),
     (   cheb(BK, WR, D), D >= 3
     ->  true
     ;   rook_protected(S, yes)
+    ->  true
+    ;   rook_guardable(S)
     ).
+
+%!  rook_guardable(+State) is semidet.
+%   Every black king step next to the (unguarded) rook leaves the white king a step next to
+%   the rook and away from the black king.
+rook_guardable(S) :-
+    S = krk(N, WK, WR, _),
+    WK = sq(F, R),
+    bk_moves(S, Ts),
+    forall(( member(T, Ts), T \== WR, cheb(T, WR, 1) ),
+           ( king_step(DF, DR), F1 is F + DF, R1 is R + DR, G = sq(F1, R1),
+             on_board(N, G), G \== WR, cheb(G, WR, 1), \+ near(G, T) )).
 
 %!  safe_key(+Values) is semidet.
 %   The post_key_fast/3 values of a safe move (the outcome comes first): fallback.pl's

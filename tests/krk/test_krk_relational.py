@@ -259,6 +259,26 @@ def test_fallback_squeezes_only_where_the_rook_stays_out_of_reach(dom):
     }
 
 
+def test_fallback_squeezes_where_the_white_king_can_guard_the_rook(dom, tb8):
+    """White king b3, rook c4, black king e6: after Rd4 or Rc5 the black king can attack the
+    rook (Ke5, Kd6), but the white king guards it the move after (Kc3, Kb4). Both are optimal
+    moves, which the fallback used to refuse for a hold class that wasted moves."""
+    dom.consult_extra(fallback_path())
+    s = P("b3", "c4", "e6")
+    got = dom.prolog.query_once(t("fallback_class", s, Var("C")), module="krk")["C"]
+    assert str(got) == "squeeze"
+    b = Board.of(8)
+    _, app = dom.rstate_and_actions(KIND, s)
+    moves = sorted(term_move(m) for m in app[900001])
+    assert moves == [Move("rook", b.parse("c4"), b.parse(x)) for x in ("c5", "d4")]
+    p = Position(b.parse("b3"), b.parse("c4"), b.parse("e6"), "w")
+    assert all(tb8.dtm(b.apply(p, m)) == tb8.dtm(p) - 1 for m in moves)
+    # Out of the white king's reach the same squeeze stays refused.
+    far = P("a1", "c4", "e6")
+    _, app = dom.rstate_and_actions(KIND, far)
+    assert Move("rook", b.parse("c4"), b.parse("d4")) not in {term_move(m) for m in app[900001]}
+
+
 def test_shipped_policy_answers_best_action(prolog):
     from pyrelrl.krk.learning import load_policy
     from pyrelrl.paths import domain_dir
