@@ -429,15 +429,13 @@ rook_holds(S) :-
     ).
 
 %!  rook_guardable(+State) is semidet.
-%   Every black king step next to the (unguarded) rook leaves the white king a step next to
-%   the rook and away from the black king.
+%   Every black king step next to the (unguarded) rook leaves the white king a legal move
+%   next to the rook.
 rook_guardable(S) :-
     S = krk(N, WK, WR, _),
-    WK = sq(F, R),
     bk_moves(S, Ts),
     forall(( member(T, Ts), T \== WR, cheb(T, WR, 1) ),
-           ( king_step(DF, DR), F1 is F + DF, R1 is R + DR, G = sq(F1, R1),
-             on_board(N, G), G \== WR, cheb(G, WR, 1), \+ near(G, T) )).
+           ( transition(krk, krk(N, WK, WR, T), move(king, _, G), _), cheb(G, WR, 1) )).
 
 %!  safe_key(+Values) is semidet.
 %   The post_key_fast/3 values of a safe move (the outcome comes first): fallback.pl's
