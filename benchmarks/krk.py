@@ -6,8 +6,10 @@ transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.
     scripts/run python benchmarks/krk.py [--episodes 3000] [--flat-episodes 200000] [--workers 2]
 
 Ten training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker
-processes, since a single seed's rate on the larger boards says little (about 25 min on
-2 cores).
+processes, since a single seed's rate on the larger boards says little. Each is also played
+from every won 8x8 position, and the seed a user would ship knowing only the training board
+(every position mated, the fewest moves) is reported with its transfer row. About 40 min
+on 2 cores; ``--flat-episodes 0`` skips the flat baseline.
 """
 
 from __future__ import annotations
@@ -135,21 +137,43 @@ def train_and_transfer(
     """One training seed (run in a worker process): its report and its transfer table."""
     tb8 = Tablebase.load_or_build(8)
     domain, q, rep = train_krk(cfg, policy_dir, tb=tb8, progress=False)
+    every8 = evaluate(domain, q, tb8, positions="all", seed=eval_seed)
+    print(
+        f"seed {cfg.seed}, all won 8x8 positions: mate {every8.mate_rate:.5f} "
+        f"ratio {every8.mean_moves_ratio:.4f} longest {every8.max_moves}",
+        flush=True,
+    )
     return {
         "report": asdict(rep),
         "r_states_in_q": len(q.rstates()),
+        "all_8x8": every8.to_json(),
         "transfer": transfer_table(domain, q, tb8, positions, eval_seed, cfg.seed),
     }
+
+
+def select_on_8x8(runs: dict[str, dict[str, Any]]) -> str | None:
+    """The training seed a user would ship knowing only the training board: among those
+    that mate in every won 8x8 position, the lowest mean moves ratio (ties: the lower seed)."""
+    full = [s for s, r in runs.items() if r["all_8x8"]["mate_rate"] == 1.0]
+    return min(full, key=lambda s: (runs[s]["all_8x8"]["mean_moves_ratio"], int(s)), default=None)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--episodes", type=int, default=3000)
     ap.add_argument("--trace-games", type=int, default=2000)
-    ap.add_argument("--flat-episodes", type=int, default=200_000)
+    ap.add_argument(
+        "--flat-episodes", type=int, default=200_000, help="flat Q-learning budget (0: skip it)"
+    )
     ap.add_argument("--eval-every", type=int, default=500)
     ap.add_argument("--eval-positions", type=int, default=300)
     ap.add_argument("--transfer-positions", type=int, default=500)
+    ap.add_argument(
+        "--transfer-seed",
+        type=int,
+        default=None,
+        help="sample of the transfer positions (--seed + 11)",
+    )
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument(
         "--extra-seeds",
@@ -182,13 +206,14 @@ def main() -> None:
         eval_positions=args.eval_positions,
     )
     extras = [int(x) for x in args.extra_seeds.split(",") if x.strip()]
+    transfer_seed = args.seed + 11 if args.transfer_seed is None else args.transfer_seed
     jobs = [(cfg, args.policy_dir)] + [
         (replace(cfg, seed=x, eval_every=0), args.policy_dir / f"seed{x}") for x in extras
     ]
     # One Prolog engine per process: spawn, never fork a process that may hold one.
     with ProcessPoolExecutor(args.workers, mp_context=get_context("spawn")) as pool:
         futures = [
-            pool.submit(train_and_transfer, c, d, args.transfer_positions, args.seed + 11)
+            pool.submit(train_and_transfer, c, d, args.transfer_positions, transfer_seed)
             for c, d in jobs
         ]
         runs = []
@@ -205,6 +230,8 @@ def main() -> None:
         str(c.seed): [r["mate_rate"] for r in run["transfer"]]
         for (c, _), run in zip(jobs, runs, strict=True)
     }
+    named = {str(c.seed): run for (c, _), run in zip(jobs, runs, strict=True)}
+    chosen = select_on_8x8(named)
     # Measured here, with no training running beside it.
     domain, _ = load_policy(args.policy_dir)
     cost = bridge_cost(domain, tb8)
@@ -232,19 +259,29 @@ def main() -> None:
             # A lower bound when flat Q-learning never got there within its budget.
             "factor": (
                 None
-                if rel90 is None
+                if rel90 is None or not args.flat_episodes
                 else (flat90 if flat90 is not None else args.flat_episodes)
                 / (rel90 + args.trace_games)
             ),
-            "factor_is_lower_bound": flat90 is None,
+            "factor_is_lower_bound": flat90 is None and bool(args.flat_episodes),
         },
         "transfer": transfer,
         "transfer_sizes": list(SIZES),
+        "transfer_positions": args.transfer_positions,
+        "transfer_positions_seed": transfer_seed,
         "transfer_mate_rate_by_training_seed": by_seed,
         "transfer_worst_seed": [min(col) for col in zip(*by_seed.values(), strict=True)],
         "transfer_mean_over_seeds": [
             sum(col) / len(col) for col in zip(*by_seed.values(), strict=True)
         ],
+        # Every seed on every won 8x8 position, and the one chosen on 8x8 alone: whether
+        # shipping that seed meets the transfer target is what a user would see.
+        "all_8x8_by_training_seed": {
+            s: {k: r["all_8x8"][k] for k in ("mate_rate", "mean_moves_ratio", "max_moves")}
+            for s, r in named.items()
+        },
+        "seed_chosen_on_8x8": chosen,
+        "chosen_seed_transfer": None if chosen is None else by_seed[chosen],
         "bridge": cost,
         "targets": {
             "mate_rate_8x8": 1.0,

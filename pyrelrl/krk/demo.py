@@ -1,6 +1,7 @@
 """The KRK run of ``make demo``: BC + Q seeding + Q(lambda) on 8x8 with ``krk train``'s
-defaults (so it trains what the shipped policy was trained with), then evaluation on 8x8
-and on one other board size without relearning, printed beside the chapter's targets."""
+defaults (the shipped policy's configuration; it was trained with ``--seed 3``, chosen on
+8x8, and the demo keeps seed 0, which was not chosen), then evaluation on 8x8 and on one
+other board size without relearning, printed beside the chapter's targets."""
 
 from __future__ import annotations
 

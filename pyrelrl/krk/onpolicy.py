@@ -17,7 +17,7 @@ from typing import Any
 from pyrelrl.engine.terms import show
 from pyrelrl.krk.game import MATE
 from pyrelrl.krk.learning import FALLBACK_MIN_ID, LOSS, GameLog, move_delta, r_action_wastes
-from pyrelrl.krk.relational import KIND, KRKDomain, position_term
+from pyrelrl.krk.relational import KIND, KRKDomain, position_term, term_move
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn.loop import offered
 
@@ -47,14 +47,20 @@ def waste_report(
     *,
     after: int = 25,
     top: int = 20,
+    avoid_revisits: bool = True,
 ) -> dict[str, Any]:
     """Per (r-state, r-action) pair of ``logs`` (games on ``tb``'s board): the picks, the
     moves wasted (summed over the pair's moves, weighted like the games), the picks after
     move ``after`` of lost games, and the excess: what the picked r-action's instances waste
     on average beyond the best r-action offered in the same position. A large excess means
     the policy ranks the r-actions of that r-state wrongly for this board; a large waste with
-    a small excess, that no r-action of the r-state does better. Rows are sorted by waste."""
+    a small excess, that no r-action of the r-state does better. Rows are sorted by waste.
+
+    What was offered is what the games were played with: with ``avoid_revisits`` (as
+    ``evaluate`` plays by default) the instances leading back into a position of the same
+    game are left out, and so are r-actions left without one."""
     last = domain.last_resorts()
+    board = tb.board
     rows: dict[tuple[Any, int], PairRow] = {}
     outcomes: dict[str, int] = {}
     games = moves = late = 0
@@ -63,15 +69,23 @@ def waste_report(
         games += g.weight
         outcomes[g.outcome] = outcomes.get(g.outcome, 0) + g.weight
         lost = g.outcome != MATE
+        visited: set[Any] = set()
         for i, (pos, move, rs, rid) in enumerate(g.moves):
             row = rows.get((rs, rid))
             if row is None:
                 row = rows[(rs, rid)] = PairRow(", ".join(show(a) for a in rs), rid)
             w = move_delta(tb, pos, move, LOSS) * g.weight
             _, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
-            value = r_action_wastes(tb, pos, offered(app, last), LOSS)
+
+            def revisits(a: Any, pos: Any = pos, visited: set[Any] = visited) -> bool:
+                return board.apply(pos, term_move(a)) in visited
+
+            value = r_action_wastes(
+                tb, pos, offered(app, last, revisits if avoid_revisits else None), LOSS
+            )
+            visited.add(board.apply(pos, move))
             best = min(value, key=lambda j: (value[j], j))
-            row.excess += (value.get(rid, value[best]) - value[best]) * g.weight
+            row.excess += (value[rid] - value[best]) * g.weight
             row.bests[best] = row.bests.get(best, 0) + g.weight
             row.picks += g.weight
             row.waste += w

@@ -276,6 +276,44 @@ def test_recorded_games_are_the_evaluated_ones_and_their_waste_adds_up(tb8):
     assert rep["excess"] >= sum(r["excess"] for r in rows) - 1e-9
 
 
+def test_waste_judges_each_move_against_what_the_game_offered(tb5):
+    """On 5x5 the shipped policy often has moves that lead back into a position of the game
+    left out; the report judges every pick against the r-actions and instances that were on
+    offer (the pick is always among them), not against every r-action of the position."""
+    from pyrelrl.krk.learning import LOSS, GameLog, load_policy, r_action_wastes
+    from pyrelrl.krk.onpolicy import waste_report
+    from pyrelrl.krk.relational import position_term, term_move
+    from pyrelrl.learn.loop import offered
+
+    d, q = load_policy(POLICY)
+    logs: list[GameLog] = []
+    evaluate(d, q, tb5, positions=40, seed=3, record=logs)
+    filtered = 0
+    excess = {"offered": 0.0, "all": 0.0}
+    for g in logs:
+        visited: set = set()
+        for pos, move, _, rid in g.moves:
+            _, app = d.rstate_and_actions("krk", position_term(pos, 5))
+            every = offered(app, d.last_resorts())
+            fresh = offered(
+                app,
+                d.last_resorts(),
+                lambda a, pos=pos, seen=visited: tb5.board.apply(pos, term_move(a)) in seen,
+            )
+            filtered += fresh != every
+            assert rid in fresh
+            for name, app_ in (("offered", fresh), ("all", every)):
+                w = r_action_wastes(tb5, pos, app_, LOSS)
+                excess[name] += (w[rid] - min(w.values())) * g.weight
+            visited.add(tb5.board.apply(pos, move))
+    assert filtered > 0 and excess["offered"] != pytest.approx(excess["all"])
+    rep = waste_report(logs, tb5, d, top=50)
+    assert rep["excess"] == pytest.approx(excess["offered"])
+    plain = waste_report(logs, tb5, d, top=50, avoid_revisits=False)
+    assert plain["excess"] == pytest.approx(excess["all"])
+    assert all(r["excess"] >= 0.0 for r in rep["rows"])
+
+
 def test_waste_command_writes_its_report(tmp_path, capsys):
     out = tmp_path / "waste.json"
     args = ["krk", "waste", "--size", "6", "--positions", "60", "--after", "3"]
