@@ -8,7 +8,7 @@ transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.
 Ten training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker
 processes, since a single seed's rate on the larger boards says little. Each is also played
 from every won 8x8 position, and the seed a user would ship knowing only the training board
-(every position mated, the fewest moves) is reported with its transfer row. About 40 min
+(every position mated, the fewest moves) is reported with its transfer row. About 70 min
 on 2 cores; ``--flat-episodes 0`` skips the flat baseline.
 """
 
