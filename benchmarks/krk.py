@@ -226,11 +226,8 @@ def main() -> None:
     rel_curve = rep["curve"]
     transfer = main_run["transfer"]
     # The larger boards move by several points with the training seed alone.
-    by_seed = {
-        str(c.seed): [r["mate_rate"] for r in run["transfer"]]
-        for (c, _), run in zip(jobs, runs, strict=True)
-    }
     named = {str(c.seed): run for (c, _), run in zip(jobs, runs, strict=True)}
+    by_seed = {s: [r["mate_rate"] for r in run["transfer"]] for s, run in named.items()}
     chosen = select_on_8x8(named)
     # Measured here, with no training running beside it.
     domain, _ = load_policy(args.policy_dir)

@@ -12,12 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
+from functools import partial
 from typing import Any
 
 from pyrelrl.engine.terms import show
 from pyrelrl.krk.game import MATE
 from pyrelrl.krk.learning import FALLBACK_MIN_ID, LOSS, GameLog, move_delta, r_action_wastes
-from pyrelrl.krk.relational import KIND, KRKDomain, position_term, term_move
+from pyrelrl.krk.relational import KIND, KRKDomain, leads_back, position_term
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn.loop import offered
 
@@ -77,12 +78,8 @@ def waste_report(
             w = move_delta(tb, pos, move, LOSS) * g.weight
             _, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
 
-            def revisits(a: Any, pos: Any = pos, visited: set[Any] = visited) -> bool:
-                return board.apply(pos, term_move(a)) in visited
-
-            value = r_action_wastes(
-                tb, pos, offered(app, last, revisits if avoid_revisits else None), LOSS
-            )
+            revisits = partial(leads_back, board, pos, visited=visited) if avoid_revisits else None
+            value = r_action_wastes(tb, pos, offered(app, last, revisits), LOSS)
             visited.add(board.apply(pos, move))
             best = min(value, key=lambda j: (value[j], j))
             row.excess += (value[rid] - value[best]) * g.weight

@@ -17,7 +17,7 @@ import numpy as np
 
 from pyrelrl.engine import Prolog, Term, Var, qualified, t, to_key
 from pyrelrl.errors import InputError
-from pyrelrl.krk.board import Move, Position
+from pyrelrl.krk.board import Board, Move, Position
 from pyrelrl.krk.game import MATE, ONGOING, KRKGame
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn import Domain, Induced, RState
@@ -73,6 +73,12 @@ def term_move(term: Any) -> Move:
     if piece not in ("king", "rook"):
         raise InputError(f"move piece must be king or rook: {term!r}")
     return Move(piece, _sq_of(term.args[1]), _sq_of(term.args[2]))
+
+
+def leads_back(board: Board, pos: Position, action: Any, visited: set[Position]) -> bool:
+    """Whether the white move term ``action`` from ``pos`` leads to a position (black to
+    move) in ``visited``: the rule of ``avoid_revisits``, for play and for its diagnostics."""
+    return board.apply(pos, term_move(action)) in visited
 
 
 class KRKDomain(Domain):
@@ -269,7 +275,7 @@ class KRKEnv:
         """Whether the white move ``action`` leads to a position met earlier in this game."""
         pos = self.game.position
         assert pos is not None
-        return self.game.board.apply(pos, term_move(action)) in self._visited
+        return leads_back(self.game.board, pos, action, self._visited)
 
     def step(self, actions: Mapping[str, Any]) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Play white's move and black's answer."""

@@ -9,6 +9,7 @@ import shutil
 import subprocess
 import sys
 from dataclasses import replace
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -282,7 +283,7 @@ def test_waste_judges_each_move_against_what_the_game_offered(tb5):
     offer (the pick is always among them), not against every r-action of the position."""
     from pyrelrl.krk.learning import LOSS, GameLog, load_policy, r_action_wastes
     from pyrelrl.krk.onpolicy import waste_report
-    from pyrelrl.krk.relational import position_term, term_move
+    from pyrelrl.krk.relational import leads_back, position_term
     from pyrelrl.learn.loop import offered
 
     d, q = load_policy(POLICY)
@@ -296,9 +297,7 @@ def test_waste_judges_each_move_against_what_the_game_offered(tb5):
             _, app = d.rstate_and_actions("krk", position_term(pos, 5))
             every = offered(app, d.last_resorts())
             fresh = offered(
-                app,
-                d.last_resorts(),
-                lambda a, pos=pos, seen=visited: tb5.board.apply(pos, term_move(a)) in seen,
+                app, d.last_resorts(), partial(leads_back, tb5.board, pos, visited=visited)
             )
             filtered += fresh != every
             assert rid in fresh
