@@ -187,6 +187,8 @@ def main() -> None:
     ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
     ap.add_argument("--plot-only", action="store_true", help="redraw the PNG from --out")
     args = ap.parse_args()
+    if args.flat_episodes < 0:
+        ap.error("--flat-episodes must be 0 (skip) or positive")
     if args.plot_only:
         old = json.loads(args.out.read_text())
         plot(
