@@ -394,13 +394,15 @@ class EvalResult:
 
 @dataclass
 class GameLog:
-    """One greedy game: its start, white's moves with the r-state and r-action of each, and
-    how it ended (``mate``, ``stalemate``, ``rook_captured``, ``timeout`` or ``stuck``)."""
+    """One greedy game: its start, white's moves with the r-state and r-action of each, how
+    it ended (``mate``, ``stalemate``, ``rook_captured``, ``timeout`` or ``stuck``), and
+    whether white avoided moving back into a position of the game (``avoid_revisits``)."""
 
     start: Position
     weight: int
     moves: list[tuple[Position, Move, Any, int]]
     outcome: str
+    avoid_revisits: bool = True
 
 
 @dataclass
@@ -421,13 +423,18 @@ class _RecordingAgent(RQLearning):
         return a
 
     def game_log(
-        self, start: Position, weight: int, plies: Sequence[tuple[Position, Move]], res: Any
+        self,
+        start: Position,
+        weight: int,
+        plies: Sequence[tuple[Position, Move]],
+        res: Any,
+        avoid_revisits: bool,
     ) -> GameLog:
         """The game just played (and forget its picks)."""
         outcome = "stuck" if any(res.no_action.values()) else res.info.get("outcome", TIMEOUT)
         moves = [(p, m, s, a) for (p, m), (s, a) in zip(plies, self.picks, strict=True)]
         self.picks = []
-        return GameLog(start, weight, moves, outcome)
+        return GameLog(start, weight, moves, outcome, avoid_revisits)
 
 
 def canonical_won_positions(tb: Tablebase) -> list[tuple[Position, int]]:
@@ -508,7 +515,7 @@ def evaluate(
         info = res.info
         if isinstance(agent, _RecordingAgent) and record is not None:
             white = [(p.position, p.move) for p in env.game.history if p.position.stm == "w"]
-            record.append(agent.game_log(pos, w, white, res))
+            record.append(agent.game_log(pos, w, white, res, avoid_revisits))
         if res.no_action[KIND]:
             stuck += w
         elif info.get("outcome") == MATE:

@@ -48,7 +48,7 @@ def waste_report(
     *,
     after: int = 25,
     top: int = 20,
-    avoid_revisits: bool = True,
+    avoid_revisits: bool | None = None,
 ) -> dict[str, Any]:
     """Per (r-state, r-action) pair of ``logs`` (games on ``tb``'s board): the picks, the
     moves wasted (summed over the pair's moves, weighted like the games), the picks after
@@ -57,9 +57,10 @@ def waste_report(
     the policy ranks the r-actions of that r-state wrongly for this board; a large waste with
     a small excess, that no r-action of the r-state does better. Rows are sorted by waste.
 
-    What was offered is what the games were played with: with ``avoid_revisits`` (as
+    What was offered is what each game was played with: where it avoided revisits (as
     ``evaluate`` plays by default) the instances leading back into a position of the same
-    game are left out, and so are r-actions left without one."""
+    game are left out, and so are r-actions left without one. ``avoid_revisits`` overrides
+    each game's own rule, to compare the two."""
     last = domain.last_resorts()
     board = tb.board
     rows: dict[tuple[Any, int], PairRow] = {}
@@ -70,6 +71,7 @@ def waste_report(
         games += g.weight
         outcomes[g.outcome] = outcomes.get(g.outcome, 0) + g.weight
         lost = g.outcome != MATE
+        avoid = g.avoid_revisits if avoid_revisits is None else avoid_revisits
         visited: set[Any] = set()
         for i, (pos, move, rs, rid) in enumerate(g.moves):
             row = rows.get((rs, rid))
@@ -77,8 +79,7 @@ def waste_report(
                 row = rows[(rs, rid)] = PairRow(", ".join(show(a) for a in rs), rid)
             w = move_delta(tb, pos, move, LOSS) * g.weight
             _, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
-
-            revisits = partial(leads_back, board, pos, visited=visited) if avoid_revisits else None
+            revisits = partial(leads_back, board, pos, visited=visited) if avoid else None
             value = r_action_wastes(tb, pos, offered(app, last, revisits), LOSS)
             visited.add(board.apply(pos, move))
             best = min(value, key=lambda j: (value[j], j))

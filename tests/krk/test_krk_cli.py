@@ -313,6 +313,22 @@ def test_waste_judges_each_move_against_what_the_game_offered(tb5):
     assert all(r["excess"] >= 0.0 for r in rep["rows"])
 
 
+def test_waste_judges_games_played_without_avoid_revisits_by_their_own_rule(tb5):
+    """Games played letting white move back are judged against everything offered: before
+    the logs carried their rule, a pick whose every instance led back was looked up among
+    the filtered r-actions and the report failed with a KeyError (5x5, 40 games)."""
+    from pyrelrl.krk.learning import GameLog, load_policy
+    from pyrelrl.krk.onpolicy import waste_report
+
+    d, q = load_policy(POLICY)
+    logs: list[GameLog] = []
+    evaluate(d, q, tb5, positions=40, seed=3, record=logs, avoid_revisits=False)
+    assert logs and not any(g.avoid_revisits for g in logs)
+    rep = waste_report(logs, tb5, d, top=50)
+    assert rep == waste_report(logs, tb5, d, top=50, avoid_revisits=False)
+    assert all(r["excess"] >= 0.0 for r in rep["rows"])
+
+
 def test_waste_command_writes_its_report(tmp_path, capsys):
     out = tmp_path / "waste.json"
     args = ["krk", "waste", "--size", "6", "--positions", "60", "--after", "3"]
