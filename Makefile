@@ -25,9 +25,14 @@ test-slow: setup
 bench: setup
 	$(RUN) python benchmarks/bridge.py --out benchmarks/results/bridge.json
 
+# Packages that mypy checks (strictness in pyproject.toml's [tool.mypy]); add each package here
+# once it passes.
+MYPY_PACKAGES := pyrelrl/engine
+
 lint: setup
 	$(RUN) ruff check pyrelrl tests benchmarks
 	$(RUN) ruff format --check pyrelrl tests benchmarks
+	$(RUN) mypy $(MYPY_PACKAGES)
 
 clean:
 	rm -rf .venv build dist *.egg-info

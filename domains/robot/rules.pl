@@ -24,8 +24,8 @@ Two sets of features (kinds):
 
   - navigate, follow: the features learned with by default. route_position,
     route_heading, free_ahead, side_clearance, goal_reached (+ leader_gap for follow). They
-    are the remedies of DESIGN.md "Robot calibration": a free-range-ahead feature, a finer
-    heading inside the front sector, no nearest-wall-only view of the world.
+    are the remedies of docs/calibration.md "Robot probe": a free-range-ahead feature, a
+    finer heading inside the front sector, no nearest-wall-only view of the world.
   - chapter_navigate, chapter_follow: the chapter's relations exactly: place,
     doors_detected, walls_detected, corners_detected, obstacles_detected, goal_position,
     goal_reached.
@@ -241,7 +241,7 @@ goal_reached(robot(_, goal(_, D), _, Leader, _, _, _, _, _), V) :-
     ).
 
 % ---------------------------------------------------------------------------------------
-% Extended relations (the remedies of DESIGN.md)
+% Extended relations (the remedies of docs/calibration.md, "Robot probe")
 
 %!  route_position(+State, -Pos) is det.
 %   pos(Sector, Band) of the next route point (0.6 m ahead along the route or trail).

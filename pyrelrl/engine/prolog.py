@@ -16,6 +16,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from pyrelrl.engine.backend import Backend
 from pyrelrl.engine.errors import (
     FeatureError,
     MissingPredicateError,
@@ -58,7 +59,7 @@ def _ensure_swipl_on_path() -> None:
         os.environ["PATH"] = f"{candidate}{os.pathsep}{os.environ.get('PATH', '')}"
 
 
-def _make_backend(name: str) -> Any:
+def _make_backend(name: str) -> Backend:
     _ensure_swipl_on_path()
     if name == "janus":
         from pyrelrl.engine.janus_backend import JanusBackend
@@ -99,12 +100,13 @@ class Prolog:
         from pyswip import Functor, Query
 
         ensure_loaded = Functor("ensure_loaded", 1)
-        q = Query(ensure_loaded(str(prolog_dir() / "pyrelrl_bridge.pl")))
+        Query(ensure_loaded(str(prolog_dir() / "pyrelrl_bridge.pl")))
+        # pyswip's Query methods are static: they act on the innermost open query.
         try:
-            if not q.nextSolution():
+            if not Query.nextSolution():
                 raise PrologError("could not load the pyrelrl bridge")
         finally:
-            q.closeQuery()
+            Query.closeQuery()
 
     # -- files ----------------------------------------------------------------------------
     def consult(self, path: str | Path) -> str | None:
@@ -115,8 +117,8 @@ class Prolog:
         path = Path(path).resolve()
         if not path.is_file():
             raise PrologLoadError("no such Prolog file", str(path), None)
-        res = self._call(
-            qualified("pyrelrl_bridge", t("load_checked", str(path), Var("R"))), "once", 0
+        res = self._call_once(
+            qualified("pyrelrl_bridge", t("load_checked", str(path), Var("R"))), 0
         )
         outcome = res["R"] if res else None
         if isinstance(outcome, Term) and outcome.name == "errors":
@@ -132,13 +134,13 @@ class Prolog:
         self, goal: PlValue, *, module: str | None = None, timeout: float | None = None
     ) -> dict[str, Any] | None:
         """First solution of ``goal`` as ``{var: value}``, or ``None`` when it fails."""
-        return self._call(self._goal(goal, module), "once", timeout or 0)
+        return self._call_once(self._goal(goal, module), timeout or 0)
 
     def query_all(
         self, goal: PlValue, *, module: str | None = None, timeout: float | None = None
     ) -> list[dict[str, Any]]:
         """Every solution of ``goal``, in order."""
-        return self._call(self._goal(goal, module), "all", timeout or 0)
+        return self._call_all(self._goal(goal, module), timeout or 0)
 
     def holds(self, goal: PlValue, *, module: str | None = None) -> bool:
         """Whether ``goal`` has a solution."""
@@ -170,7 +172,7 @@ class Prolog:
                 return self._backend.view(domain, kind, state)
             except FastPathError:
                 pass  # run it again through the generic path, which translates the error
-        res = self._call(goal, "once", timeout or 0)
+        res = self._call_once(goal, timeout or 0)
         if res is None:
             raise PrologError(f"relrl:view/6 failed for {show(state)}")
         return res["R"], res["I"], res["A"]
@@ -191,16 +193,22 @@ class Prolog:
         """Load ``library(Name)`` (e.g. ``"clpfd"``) into ``user``."""
         self.query_once(t("use_module", t("library", name)))
 
+    def _call_once(self, goal: PlValue, time_limit: float) -> dict[str, Any] | None:
+        payload = self._call(goal, "once", time_limit)
+        return None if payload is None else _bindings(payload)
+
+    def _call_all(self, goal: PlValue, time_limit: float) -> list[dict[str, Any]]:
+        payload = self._call(goal, "all", time_limit)
+        return [] if payload is None else [_bindings(b) for b in payload]
+
     def _call(self, goal: PlValue, mode: str, time_limit: float) -> Any:
+        """The payload of ``ok(Payload)`` (``mode`` decides its shape), None on failure."""
         self._check_thread()
         result = self._backend.run(goal, mode, float(time_limit))
         if result == "fail":
             return None
         if isinstance(result, Term) and result.name == "ok":
-            payload = result.args[0]
-            if mode == "once":
-                return _bindings(payload)
-            return [_bindings(b) for b in payload]
+            return result.args[0]
         if isinstance(result, Term) and result.name == "exception":
             raise self._translate(result.args[0], str(result.args[1]))
         raise PrologError(f"unexpected bridge result {result!r}")

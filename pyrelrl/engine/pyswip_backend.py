@@ -151,7 +151,7 @@ class PyswipBackend:
             ref, ctypes.byref(length), ctypes.byref(ptr), flags | _BUF_DISCARDABLE | _REP_UTF8
         ):
             raise TypeError("cannot read text from a Prolog term")
-        return ctypes.string_at(ptr.value, length.value).decode("utf-8")
+        return ctypes.string_at(ptr, length.value).decode("utf-8")
 
     def _get(self, ref: int) -> PlValue:
         c = self._c
@@ -188,8 +188,8 @@ class PyswipBackend:
             c.put_atom(arg, name.value)
             fname = self._text(arg, _CVT_ATOM)
             args = []
-            for i in range(1, arity.value + 1):
-                c.get_arg(i, ref, arg)
+            for k in range(1, arity.value + 1):
+                c.get_arg(k, ref, arg)
                 args.append(self._get(arg))
             return Term(fname, *args)
         if kind == _PL_VARIABLE:

@@ -93,5 +93,5 @@ def print_table(result: dict[str, Any]) -> None:
         )
     print(
         "chapter (KRK is its running example; it reports no KRK numbers); a straightforward "
-        "build here reached ~89% on 8x8 (DESIGN.md)"
+        "build here reached ~89% on 8x8 (docs/calibration.md)"
     )

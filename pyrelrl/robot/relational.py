@@ -16,7 +16,8 @@ Rewards (:class:`RobotEnv`): +100 at the goal (navigate within 0.5 m; follow: le
 and within 1.6 m), -20 on touching anything (the episode then ends during training), and 0
 otherwise as in the chapter, *plus* (deviation, documented) a progress reward of
 ``PROGRESS_GAIN`` per metre gained along the route and a step cost ``STEP_COST``: with the
-chapter's sparse reward alone a tiny step cost lets the agent spin in place (DESIGN.md).
+chapter's sparse reward alone a tiny step cost lets the agent spin in place
+(docs/calibration.md, "Robot probe").
 """
 
 from __future__ import annotations
