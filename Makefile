@@ -27,11 +27,11 @@ bench: setup
 
 # Packages that mypy checks (strictness in pyproject.toml's [tool.mypy]); add each package here
 # once it passes.
-MYPY_PACKAGES := pyrelrl/engine
+MYPY_PACKAGES := pyrelrl/engine pyrelrl/learn pyrelrl/registry.py
 
 lint: setup
-	$(RUN) ruff check pyrelrl tests benchmarks
-	$(RUN) ruff format --check pyrelrl tests benchmarks
+	$(RUN) ruff check pyrelrl tests benchmarks examples
+	$(RUN) ruff format --check pyrelrl tests benchmarks examples
 	$(RUN) mypy $(MYPY_PACKAGES)
 
 clean:

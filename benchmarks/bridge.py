@@ -2,6 +2,11 @@
 through janus and pyswip in the same run, plus Q-updates per second. Writes JSON.
 
     scripts/run python benchmarks/bridge.py --out benchmarks/results/bridge.json
+
+``krk_index`` compares, on the same sampled 8x8 positions with the shipped policy's learned
+r-actions and fallback.pl consulted and no cache, relrl's generic path (its signature index,
+through ``Domain.rstate_and_actions``) with a frozen copy of the fast path KRK used to keep
+for itself (``benchmarks/baseline/krk_index.pl``, called as its ``KRKDomain`` did).
 """
 
 from __future__ import annotations
@@ -19,10 +24,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from pyrelrl.core_cli import sampler_for  # noqa: E402
-from pyrelrl.engine import Term, get_prolog, t  # noqa: E402
+from pyrelrl import registry  # noqa: E402
+from pyrelrl.engine import Prolog, Term, Var, get_prolog, qualified, t, to_key  # noqa: E402
 from pyrelrl.learn import Domain, QTable, RQLearning  # noqa: E402
 from pyrelrl.paths import domain_dir  # noqa: E402
+
+BASELINE_KRK_INDEX = ROOT / "benchmarks" / "baseline" / "krk_index.pl"
 
 
 def rate(fn, seconds: float) -> float:
@@ -39,10 +46,21 @@ def rate(fn, seconds: float) -> float:
             return n / dt
 
 
+def sampler_for(name: str) -> Any | None:
+    """The registered domain's state sampler ``(kind, n, seed) -> states``, if it has one."""
+    spec = registry.get(name)
+    return spec.sample_states if spec.has_sampler() else None
+
+
+def toy_rules() -> Path:
+    """The template grid world's rules (examples/gridworld/)."""
+    return ROOT / "examples" / "gridworld" / "rules.pl"
+
+
 def toy_cases(prolog) -> list[tuple[str, Domain, str, Any]]:
     """The toy grid with every r-action (36, no postconditions) and cloned postcondition
     r-actions (kind navp)."""
-    d = Domain(ROOT / "tests" / "toy" / "rules.pl", prolog=prolog)
+    d = Domain(toy_rules(), prolog=prolog)
     d.all_r_actions("nav")
     for x in range(6):
         for y in range(6):
@@ -55,8 +73,8 @@ def toy_cases(prolog) -> list[tuple[str, Domain, str, Any]]:
 def domain_cases(prolog) -> list[tuple[str, Domain, str, Any]]:
     """A sampled state of each shipped domain whose policy folder exists."""
     cases = []
-    for name in ("krk", "flight", "robot"):
-        rules = domain_dir(name) / "rules.pl"
+    for name in registry.names():
+        rules = registry.get(name).rules()
         sample = sampler_for(name)
         if not rules.exists() or sample is None:
             continue
@@ -69,6 +87,73 @@ def domain_cases(prolog) -> list[tuple[str, Domain, str, Any]]:
             if states:
                 cases.append((f"{name}-{kind}", d, kind, states[0]))
     return cases
+
+
+class FrozenKRKIndex:
+    """The old ``KRKDomain.rstate_and_actions`` without its cache: the frozen index's
+    ``fast_rstate_and_codes/3`` through the generic query path, moves decoded from their
+    integer codes."""
+
+    def __init__(self, prolog: Prolog) -> None:
+        self.prolog = prolog
+        prolog.consult(BASELINE_KRK_INDEX)
+        self._codes: dict[int, Term] = {}
+        self._rstates: dict[Any, Any] = {}
+
+    def _move(self, code: int) -> Term:
+        m = self._codes.get(code)
+        if m is None:
+            piece = "rook" if code >> 16 else "king"
+            frm, to = (code >> 8) & 255, code & 255
+            m = Term("move", piece, Term("sq", frm >> 4, frm & 15), Term("sq", to >> 4, to & 15))
+            self._codes[code] = m
+        return m
+
+    def rstate_and_actions(self, state: Any) -> tuple[Any, dict[int, list[Any]]]:
+        res = self.prolog.query_once(
+            qualified("krk_index_baseline", t("fast_rstate_and_codes", state, Var("R"), Var("A")))
+        )
+        assert res is not None
+        rs = to_key(res["R"])
+        rs = self._rstates.setdefault(rs, rs)
+        move = self._move
+        return rs, {p.args[0]: [move(c) for c in p.args[1]] for p in res["A"]}
+
+
+def krk_index_rates(prolog: Prolog, passes: int = 6, positions: int = 200) -> dict[str, Any]:
+    """KRK calls per second, shipped policy + fallbacks, cache off: relrl's generic path and
+    the frozen old fast path, alternating passes over the same positions (each path's best
+    pass counts: other work on the machine only ever slows a pass down)."""
+    from pyrelrl.krk.relational import KIND, fallback_path, krk_domain, sample_states
+
+    def per_second(fn: Any, states: list[Any]) -> float:
+        t0 = time.perf_counter()
+        for s in states:
+            fn(s)
+        return len(states) / (time.perf_counter() - t0)
+
+    with krk_domain(prolog=prolog, cache_size=0) as d:
+        d.consult_extra(domain_dir("krk") / "policies" / "default" / "learned.pl")
+        d.consult_extra(fallback_path())
+        old = FrozenKRKIndex(prolog)
+        states = sample_states(KIND, positions, 0)
+        sizes = []
+        for s in states:
+            new = d.rstate_and_actions(KIND, s)
+            assert old.rstate_and_actions(s) == new, s  # the same answers
+            sizes.append((len(new[1]), sum(len(v) for v in new[1].values())))
+        runs: dict[str, list[float]] = {"new_generic": [], "old_fast": []}
+        for _ in range(passes):
+            runs["new_generic"].append(per_second(lambda s: d.rstate_and_actions(KIND, s), states))
+            runs["old_fast"].append(per_second(old.rstate_and_actions, states))
+        d.reset_learned()
+    row: dict[str, Any] = {k: max(v) for k, v in runs.items()}
+    row["new_over_old"] = row["new_generic"] / row["old_fast"]
+    row["passes"] = {k: [round(x, 1) for x in v] for k, v in runs.items()}
+    row["positions"] = positions
+    row["mean_applicable"] = float(np.mean([a for a, _ in sizes]))
+    row["mean_instantiations"] = float(np.mean([n for _, n in sizes]))
+    return row
 
 
 def main() -> None:
@@ -90,6 +175,10 @@ def main() -> None:
             row[backend] = r
             row["applicable"] = len(app)
             row["instantiations"] = sum(len(v) for v in app.values())
+        for d in {id(c[1]): c[1] for c in cases}.values():
+            d.close()  # one open Domain per module: the next backend shares the engine
+        del cases
+        results.setdefault("krk_index", {})[backend] = krk_index_rates(prolog)
     for row in results["cases"].values():
         row["janus_over_pyswip"] = row["janus"] / row["pyswip"]
     # Q-updates per second (pure Python, no Prolog)
@@ -114,6 +203,11 @@ def main() -> None:
         print(
             f"{name:18s} janus {row['janus']:9.0f}/s  pyswip {row['pyswip']:9.0f}/s  "
             f"ratio {row['janus_over_pyswip']:.2f}"
+        )
+    for backend, row in results["krk_index"].items():
+        print(
+            f"krk index {backend:7s} new generic {row['new_generic']:7.0f}/s  "
+            f"old fast {row['old_fast']:7.0f}/s  new/old {row['new_over_old']:.2f}"
         )
     print(f"Q-updates {results['q_updates_per_s']:.0f}/s -> {args.out}")
 

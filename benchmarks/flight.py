@@ -20,9 +20,11 @@ import jsbsim
 import numpy as np
 
 from pyrelrl.engine import get_prolog
+from pyrelrl.flight.demonstrations import trace_frames
+from pyrelrl.flight.env import FlightEnv
 from pyrelrl.flight.mission import builtin_mission
-from pyrelrl.flight.relational import FlightEnv, rules_path, trace_frames
 from pyrelrl.flight.sim import FlightSim
+from pyrelrl.flight.terms import rules_path
 from pyrelrl.flight.traces import record_flight
 from pyrelrl.learn import Domain, QTable, clone, make_agent, run_episode
 
@@ -105,21 +107,21 @@ def main() -> None:
     args = ap.parse_args()
     mission = builtin_mission("eight_goals")
     prolog = get_prolog("janus")
-    bc = Domain(rules_path(), prolog=prolog)
-    for i, pilot in enumerate(["pid", "pid-noisy", "pid-laggy", "novice", "pid"]):
-        clone(bc, trace_frames(record_flight(mission, pilot, 10, 100 + i), ("al", "el")))
-    n_bc = {k: len(bc.r_action_ids(k)) for k in ("al", "el")}
-    result = {
-        "jsbsim": jsbsim.__version__,
-        "python": platform.python_version(),
-        "raw_jsbsim_agent_steps_per_second": round(raw_jsbsim(args.steps), 1),
-        "flightsim_steps_per_second": round(sim_only(args.steps), 1),
-        "env_bc": {"r_actions": n_bc, **env_loop(bc, args.steps)},
-    }
-    every = Domain(rules_path(), prolog=prolog)
-    every.all_r_actions("al")
-    every.all_r_actions("el")
-    result["env_all_1200"] = {"r_actions": 1200, **env_loop(every, args.steps // 2)}
+    with Domain(rules_path(), prolog=prolog) as bc:  # one open Domain per module at a time
+        for i, pilot in enumerate(["pid", "pid-noisy", "pid-laggy", "novice", "pid"]):
+            clone(bc, trace_frames(record_flight(mission, pilot, 10, 100 + i), ("al", "el")))
+        n_bc = {k: len(bc.r_action_ids(k)) for k in ("al", "el")}
+        result = {
+            "jsbsim": jsbsim.__version__,
+            "python": platform.python_version(),
+            "raw_jsbsim_agent_steps_per_second": round(raw_jsbsim(args.steps), 1),
+            "flightsim_steps_per_second": round(sim_only(args.steps), 1),
+            "env_bc": {"r_actions": n_bc, **env_loop(bc, args.steps)},
+        }
+    with Domain(rules_path(), prolog=prolog) as every:
+        every.all_r_actions("al")
+        every.all_r_actions("el")
+        result["env_all_1200"] = {"r_actions": 1200, **env_loop(every, args.steps // 2)}
     raw = result["raw_jsbsim_agent_steps_per_second"]
     result["env_bc"]["fraction_of_raw_jsbsim"] = round(
         result["env_bc"]["steps_per_second"] / raw, 3

@@ -5,8 +5,10 @@ transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.
 
     scripts/run python benchmarks/krk.py [--episodes 3000] [--flat-episodes 200000] [--workers 2]
 
-Ten training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker
-processes, since a single seed's rate on the larger boards says little. Each is also played
+Every seed trains through the pipeline from ``domains/krk/train.toml`` (the shipped policy's
+configuration) with the episodes, expert games and periodic evaluation given here. Ten
+training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker processes,
+since a single seed's rate on the larger boards says little. Each is also played
 from every won 8x8 position, and the seed a user would ship knowing only the training board
 (every position mated, the fewest moves) is reported with its transfer row. About 70 min
 on 2 cores; ``--flat-episodes 0`` skips the flat baseline.
@@ -18,7 +20,6 @@ import argparse
 import json
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict, replace
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -26,17 +27,16 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.fileio import atomic_savefig, atomic_write_text
-from pyrelrl.krk.learning import (
-    FlatQ,
-    TrainConfig,
-    eval_positions,
-    evaluate,
-    load_policy,
-    train_krk,
-)
+from pyrelrl.krk.evaluation import eval_positions, evaluate_on
+from pyrelrl.krk.flat import FlatQ
 from pyrelrl.krk.relational import KIND, position_term
+from pyrelrl.krk.spec import SPEC
 from pyrelrl.krk.tablebase import Tablebase
-from pyrelrl.learn import episode_seed
+from pyrelrl.learn import Policy, episode_seed
+from pyrelrl.learn.config import load_config
+from pyrelrl.learn.pipeline import run
+
+Overrides = list[tuple[tuple[str, ...], Any]]
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -65,7 +65,8 @@ def flat_curve(
 
 
 def bridge_cost(domain: Any, tb: Tablebase, k: int = 300) -> dict[str, float]:
-    """Microseconds per uncached r-state + applicable r-actions query (one per step)."""
+    """Microseconds per uncached r-state + applicable r-actions query (one per step): the
+    learner's integer view, and relrl:applicable/4 with its answer as terms."""
     rng = np.random.default_rng(5)
     states = [position_term(tb.sample_won_white(rng), tb.n) for _ in range(k)]
     domain.clear_cache()
@@ -75,7 +76,7 @@ def bridge_cost(domain: Any, tb: Tablebase, k: int = 300) -> dict[str, float]:
     fast = (time.perf_counter() - t0) / k * 1e6
     t0 = time.perf_counter()
     for s in states[:30]:
-        domain.generic_rstate_and_actions(s)
+        domain.applicable(KIND, s)
     generic = (time.perf_counter() - t0) / 30 * 1e6
     return {"fast_index_us_per_step": fast, "relrl_applicable_us_per_step": generic}
 
@@ -116,13 +117,13 @@ SIZES = range(5, 13)
 
 
 def transfer_table(
-    domain: Any, q: Any, tb8: Tablebase, positions: int, seed: int, seed_label: int
+    policy: Policy, tb8: Tablebase, positions: int, seed: int, seed_label: int
 ) -> list[dict[str, Any]]:
     """The policy, learned on 8x8, on every board size 5..12 without relearning."""
     rows = []
     for n in SIZES:
         tb = tb8 if n == 8 else Tablebase.load_or_build(n)
-        r = evaluate(domain, q, tb, positions=positions, seed=seed)
+        r = evaluate_on(policy, tb, positions=positions, seed=seed)
         rows.append(r.to_json())
         print(
             f"seed {seed_label}, {n}x{n}: mate {r.mate_rate:.3f} ratio {r.mean_moves_ratio}",
@@ -132,22 +133,44 @@ def transfer_table(
 
 
 def train_and_transfer(
-    cfg: TrainConfig, policy_dir: Path, positions: int, eval_seed: int
+    overrides: Overrides, policy_dir: Path, positions: int, eval_seed: int
 ) -> dict[str, Any]:
-    """One training seed (run in a worker process): its report and its transfer table."""
+    """One training seed (run in a worker process) through the pipeline, from
+    ``domains/krk/train.toml`` with ``overrides``: its report, the greedy curve of its
+    periodic evaluations and its transfer table."""
+    path = SPEC.default_config()
+    assert path is not None
+    config = load_config(path, lambda _n: SPEC.schema(), overrides)
     tb8 = Tablebase.load_or_build(8)
-    domain, q, rep = train_krk(cfg, policy_dir, tb=tb8, progress=False)
-    every8 = evaluate(domain, q, tb8, positions="all", seed=eval_seed)
-    print(
-        f"seed {cfg.seed}, all won 8x8 positions: mate {every8.mate_rate:.5f} "
-        f"ratio {every8.mean_moves_ratio:.4f} longest {every8.max_moves}",
-        flush=True,
-    )
+    summary = run(SPEC, config, policy_dir, progress=False)
+    assert summary.policy is not None
+    with summary.policy as policy:
+        every8 = evaluate_on(policy, tb8, positions="all", seed=eval_seed)
+        print(
+            f"seed {config.seed}, all won 8x8 positions: mate {every8.mate_rate:.5f} "
+            f"ratio {every8.mean_moves_ratio:.4f} longest {every8.max_moves}",
+            flush=True,
+        )
+        transfer = transfer_table(policy, tb8, positions, eval_seed, config.seed)
+        r_states = len(policy.tables[KIND].rstates())
+    curve = [
+        {
+            "episode": e["after_episodes"],
+            "mate_rate": e["mate_rate"],
+            "ratio": e["mean_moves_ratio"],
+        }
+        for e in summary.evaluations
+    ]
     return {
-        "report": asdict(rep),
-        "r_states_in_q": len(q.rstates()),
+        "report": {
+            "config": config.to_table(),
+            "prepare": summary.prepare,
+            "training": summary.training,
+            "curve": curve,
+        },
+        "r_states_in_q": r_states,
         "all_8x8": every8.to_json(),
-        "transfer": transfer_table(domain, q, tb8, positions, eval_seed, cfg.seed),
+        "transfer": transfer,
     }
 
 
@@ -200,40 +223,43 @@ def main() -> None:
         return
 
     tb8 = Tablebase.load_or_build(8)
-    cfg = TrainConfig(
-        episodes=args.episodes,
-        seed=args.seed,
-        trace_games=args.trace_games,
-        eval_every=args.eval_every,
-        eval_positions=args.eval_positions,
-    )
+    base: Overrides = [
+        (("training", "episodes"), args.episodes),
+        (("demonstrations", "games"), args.trace_games),
+        (("training", "eval_episodes"), args.eval_positions),
+    ]
     extras = [int(x) for x in args.extra_seeds.split(",") if x.strip()]
     transfer_seed = args.seed + 11 if args.transfer_seed is None else args.transfer_seed
-    jobs = [(cfg, args.policy_dir)] + [
-        (replace(cfg, seed=x, eval_every=0), args.policy_dir / f"seed{x}") for x in extras
+    seeds = [args.seed, *extras]
+    jobs = [
+        (
+            [*base, (("seed",), x), (("training", "eval_every"), args.eval_every if i == 0 else 0)],
+            args.policy_dir if i == 0 else args.policy_dir / f"seed{x}",
+        )
+        for i, x in enumerate(seeds)
     ]
     # One Prolog engine per process: spawn, never fork a process that may hold one.
     with ProcessPoolExecutor(args.workers, mp_context=get_context("spawn")) as pool:
         futures = [
-            pool.submit(train_and_transfer, c, d, args.transfer_positions, transfer_seed)
-            for c, d in jobs
+            pool.submit(train_and_transfer, o, d, args.transfer_positions, transfer_seed)
+            for o, d in jobs
         ]
         runs = []
-        for (c, _), f in zip(jobs, futures, strict=True):
+        for x, f in zip(seeds, futures, strict=True):
             runs.append(f.result())
             rates = " ".join(f"{r['mate_rate']:.3f}" for r in runs[-1]["transfer"])
-            print(f"seed {c.seed}: transfer 5..12 {rates}", flush=True)
+            print(f"seed {x}: transfer 5..12 {rates}", flush=True)
     main_run = runs[0]
     rep = main_run["report"]
     rel_curve = rep["curve"]
     transfer = main_run["transfer"]
     # The larger boards move by several points with the training seed alone.
-    named = {str(c.seed): run for (c, _), run in zip(jobs, runs, strict=True)}
-    by_seed = {s: [r["mate_rate"] for r in run["transfer"]] for s, run in named.items()}
+    named = {str(x): r for x, r in zip(seeds, runs, strict=True)}
+    by_seed = {s: [r["mate_rate"] for r in one["transfer"]] for s, one in named.items()}
     chosen = select_on_8x8(named)
     # Measured here, with no training running beside it.
-    domain, _ = load_policy(args.policy_dir)
-    cost = bridge_cost(domain, tb8)
+    with Policy.load(args.policy_dir) as policy:
+        cost = bridge_cost(policy.domain, tb8)
     starts = eval_positions(tb8, args.eval_positions, args.seed + 1)
     flat, flat_s = flat_curve(
         tb8, args.flat_episodes, max(args.flat_episodes // 10, 1), starts, args.seed
@@ -242,9 +268,9 @@ def main() -> None:
     flat90 = first_reaching(flat, 0.9)
     result = {
         "config": rep["config"],
-        "clone": rep["clone"],
+        "clone": rep["prepare"]["cloning"],
         "r_states_in_q": main_run["r_states_in_q"],
-        "train_seconds": rep["train_seconds"],
+        "train_seconds": rep["training"]["seconds"],
         "relational_curve": rel_curve,
         "flat_curve": flat,
         "flat_seconds": flat_s,

@@ -6,8 +6,8 @@ laser/sonar scan loop, in the same run. Writes JSON.
 Stages, each timed separately on map1 navigate task 0 (episodes restarted when they end):
 ``physics_scan`` (World.step + World.sense: the physical limit), ``observation``
 (+ landmarks, place classifier), ``env`` (RobotEnv.step: + route, state term),
-``env_policy`` (+ Prolog r-state and applicable r-actions through the shipped policy's
-domain and a greedy Q choice: a full learning/evaluation decision).
+``env_policy`` (+ ``Policy.act`` of the shipped navigate policy: Prolog r-state and
+applicable r-actions, the greedy rule; a full evaluation decision).
 """
 
 from __future__ import annotations
@@ -26,10 +26,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from pyrelrl.fileio import atomic_write_text  # noqa: E402
+from pyrelrl.learn import Policy  # noqa: E402
+from pyrelrl.robot.env import RobotEnv  # noqa: E402
 from pyrelrl.robot.maps import load_map  # noqa: E402
-from pyrelrl.robot.pipeline import load_policy, shipped_policy  # noqa: E402
 from pyrelrl.robot.places import default_classifier  # noqa: E402
-from pyrelrl.robot.relational import RobotEnv, route_action  # noqa: E402
+from pyrelrl.robot.route import route_action  # noqa: E402
+from pyrelrl.robot.spec import shipped_policy  # noqa: E402
 from pyrelrl.robot.world import World  # noqa: E402
 
 
@@ -84,23 +86,25 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         if te or tr:
             env.reset(seed=0)
 
-    pol = load_policy(shipped_policy("navigate"), "navigate")
+    pol = Policy.load(shipped_policy("navigate"))
     rng = np.random.default_rng(0)
     env.reset(seed=0)
     state["s"] = env._observe()
 
     def env_policy() -> None:
-        rs, app = pol.domain.rstate_and_actions("navigate", state["s"])
-        action = str(app[pol.q.greedy(rs, sorted(app), rng)][0]) if app else route_action(env.snap)
+        decision = pol.act("navigate", state["s"], rng)
+        assert env.snap is not None
+        action = route_action(env.snap) if decision.action is None else str(decision.action)
         s, _, te, tr, _ = env.step({"navigate": action})
         state["s"] = env.reset(seed=0)[0] if te or tr else s
 
-    res = {
-        "physics_scan_steps_per_s": timed(bare, args.seconds),
-        "observation_steps_per_s": timed(observation, args.seconds),
-        "env_steps_per_s": timed(env_step, args.seconds),
-        "env_policy_steps_per_s": timed(env_policy, args.seconds),
-    }
+    with pol:
+        res = {
+            "physics_scan_steps_per_s": timed(bare, args.seconds),
+            "observation_steps_per_s": timed(observation, args.seconds),
+            "env_steps_per_s": timed(env_step, args.seconds),
+            "env_policy_steps_per_s": timed(env_policy, args.seconds),
+        }
     res = {k: round(v, 1) for k, v in res.items()}
     res["env_vs_bare"] = round(res["env_policy_steps_per_s"] / res["physics_scan_steps_per_s"], 3)
     out = {

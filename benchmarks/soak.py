@@ -16,7 +16,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from pyrelrl.core_cli import sampler_for  # noqa: E402
+from pyrelrl import registry  # noqa: E402
 from pyrelrl.engine import Term, get_prolog  # noqa: E402
 from pyrelrl.fileio import atomic_write_text  # noqa: E402
 from pyrelrl.learn import Domain  # noqa: E402
@@ -31,15 +31,15 @@ def rss_mb() -> float:
 
 def workloads(prolog) -> list[tuple[str, Domain, str, list[Any]]]:
     """The toy grid plus sampled states of every shipped domain that can sample."""
-    toy = Domain(ROOT / "tests" / "toy" / "rules.pl", prolog=prolog)
+    toy = Domain(ROOT / "examples" / "gridworld" / "rules.pl", prolog=prolog)
     toy.all_r_actions("nav")
     states = [Term("grid", x, y, 3, 2, 6) for x in range(6) for y in range(6)]
     out = [("toy", toy, "nav", states)]
-    for name in ("krk", "flight", "robot"):
-        sample = sampler_for(name)
-        rules = domain_dir(name) / "rules.pl"
-        if sample is None or not rules.exists():
+    for name in registry.names():
+        spec = registry.get(name)
+        if not spec.has_sampler():
             continue
+        sample, rules = spec.sample_states, spec.rules()
         d = Domain(rules, prolog=prolog)
         for learned in sorted((domain_dir(name) / "policies").glob("*/learned.pl"))[:1]:
             prolog.consult(learned)

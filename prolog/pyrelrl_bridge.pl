@@ -31,7 +31,7 @@ natively: numbers, lists, strings and tuples (`-/N` terms):
 */
 
 :- use_module(library(time), [call_with_time_limit/2]).
-:- use_module(library(apply), [maplist/3]).
+:- use_module(library(apply), [foldl/4, maplist/3]).
 :- use_module(library(assoc)).
 
 %!  run(:Goal, +Bindings, +Mode, +TimeLimit, -Result) is det.
@@ -78,7 +78,22 @@ run_encoded(EncGoal, Mode, TimeLimit, EncResult) :-
     decode(EncGoal, Goal, Bindings),
     atom_string(ModeA, Mode),
     run(Goal, Bindings, ModeA, TimeLimit, Result),
+    number_variables(Result),
     encode(Result, EncResult).
+
+%!  number_variables(?Term) is det.
+%
+%   Bind the variables of Term to '$pyrelrl_var'(0), '$pyrelrl_var'(1), ... (encode/2 names
+%   them _V0, _V1, ...). A variable's printed name is its address, which a garbage collection
+%   while a large result is encoded can change, so the same variable would come back under
+%   two names (and a clause text built from it would be wrong). The result is not used after.
+
+number_variables(Term) :-
+    term_variables(Term, Vars),
+    foldl(number_variable, Vars, 0, _).
+
+number_variable('$pyrelrl_var'(N), N, N1) :-
+    N1 is N + 1.
 
 %!  decode(+Encoded, -Term, -Bindings) is det.
 %
@@ -114,6 +129,7 @@ decode(X, _, _, _) :-
 
 encode(X, X) :- number(X), !.
 encode(X, -("$v", Name)) :- var(X), !, format(string(Name), "_~w", [X]).
+encode('$pyrelrl_var'(N), -("$v", Name)) :- integer(N), !, format(string(Name), "_V~d", [N]).
 encode([], []) :- !.
 encode(X, S) :- atom(X), !, atom_string(X, S).
 encode(X, -("$s", X)) :- string(X), !.

@@ -15,6 +15,11 @@
             best_action/5,              % +Domain, +Kind, +State, -Id, -Actions
             best_fresh_action/6,        % +Domain, +Kind, +State, +Visited, -Id, -Actions
             last_resorts/2,             % +Domain, -Ids
+            fallbacks/2,                % +Domain, -Ids
+            post_values/5,              % +Domain, +Kind, +State1, +State2, -Values
+            r_action_post/5,            % +Domain, +Kind, ?Id, ?Feature, ?Value
+            r_action_general/4,         % +Domain, +Kind, ?Id, -General
+            r_action_postcondition/5,   % +Domain, +Kind, ?Id, -General, -Post
             check_domain/2              % +Domain, -Problems
           ]).
 
@@ -33,7 +38,21 @@ A *domain* is a module (a `rules.pl` file) that declares, for each learning prob
   - generalize(Kind, Action, General) (optional): the generalized form of a primitive
     action; the default is the action itself;
   - last_resort(Id) (optional): r-action Id is offered only when no other r-action is
-    (best_action/5, best_fresh_action/6; pyrelrl's `offered`).
+    (best_action/5, best_fresh_action/6; pyrelrl's `offered`);
+  - fallback(Id) (optional, like last_resort/1 declared dynamic and multifile by the file
+    that adds it): r-action Id is offered like any other but never covers an expert's
+    action, so behavioural cloning (covering_r_action/5, induce/5) still induces a new
+    r-action where only fallbacks cover it; fallbacks/2 lists them;
+  - post_signature(Kind, State1, State2, Values) (optional): the values of every
+    post_feature/2 of Kind at once, in declaration order, when computing them together is
+    cheaper than one by one (they share work); relrl then never calls the post features
+    separately on the hot path. It must agree with them, and answer for every kind that has
+    post features;
+  - signature_test(Kind, Id, Test) (optional): r-action Id of Kind, with postconditions, is
+    answered by call(Test, Values) on the post signature Values (post_values/5) of every
+    legal move instead of by calling its clauses, so that an r-action about every move (a
+    fallback, say) costs nothing beyond the signatures computed anyway. Test must hold of
+    exactly the moves its clauses allow.
 
 r-actions are clauses of the domain's dynamic, multifile predicates
 
@@ -44,10 +63,19 @@ The *r-state* of a state is the sorted list of Name(Value) atoms, one per featur
 kind. Ids are unique within a kind: an r-action is known by its kind and id. Exported
 policies (q/3, best_r_action/2) are keyed by r-state, so kinds exported together must have
 different feature sets (pyrelrl's export checks this).
+
+Applicability is answered from an index of the r-action clauses, kept up to date by the
+database generation of the domain's predicates and extended clause by clause when induce/5
+adds one. The answers are always those of calling every r_action clause; only fewer goals
+run. Clauses in the shape behavioural cloning induces (preconditions naming every feature,
+transition/4, then every post feature once with a ground value) are keyed by the hash of
+their r-state and *post signature* (the list of post feature values of a move): once per
+state relrl computes every legal move with its signature and looks each move up once.
 */
 
-:- use_module(library(apply), [maplist/3, maplist/2, include/3, exclude/3, foldl/4]).
-:- use_module(library(lists), [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2]).
+:- use_module(library(apply), [maplist/2, maplist/3, maplist/4, include/3, exclude/3, foldl/4]).
+:- use_module(library(lists),
+              [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2, nth1/3]).
 :- use_module(library(ordsets), [ord_subset/2]).
 :- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3]).
 :- use_module(library(aggregate), [aggregate_all/3]).
@@ -92,78 +120,169 @@ applicable(M, K, S, Applicable) :-
     applicable_in(M, K, S, RS, Applicable).
 
 applicable_in(M, K, S, RS, Applicable) :-
-    lookup(M, K, S, RS, H, Moves),
-    findall(Id-A, solution(M, K, S, RS, H, Moves, Id, A), Pairs0),
+    lookup(M, K, S, RS, _, Q),
+    findall(Id-A, solution(Q, [], Id, A), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Applicable).
 
-%   lookup(+M, +K, +S, +RS, -Hash, -Moves) is det.
+%   lookup(+M, +K, +S, +RS, ?Pattern, -Query) is det.
 %
-%   What solution/8 needs for State: the index of Kind up to date, the hash of the r-state
-%   and, when an indexed postcondition r-action needs it, the table of moves.
+%   What solution/4 needs for State: the index of Kind up to date, the hash of the r-state
+%   and, when an indexed postcondition r-action needs it, the table of the moves that unify
+%   with Pattern, each with its post signature.
 
-lookup(M, K, S, RS, H, Moves) :-
+lookup(M, K, S, RS, Pattern, q(M, K, S, RS, H, Moves)) :-
     compiled(M, K),
     term_hash(RS, H),
-    move_table(M, K, S, RS, H, Moves).
+    move_table(M, K, S, RS, H, Pattern, Moves).
 
-%   solution(+M, +K, +S, +RS, +Hash, +Moves, -Id, ?A) is nondet.
+%   solution(+Query, +Skip, -Id, ?A) is nondet.
 %
 %   r-actions whose clause bodies start with feature goals on the state are kept in an index
-%   (see compile_kind/3): their preconditions are checked against the r-state, computed once.
-%   Those in the induced postcondition form (preconditions, transition/4, post features) are
-%   matched against a table of every possible move with its postcondition values, computed
-%   once per state instead of once per r-action. Of the others only the rest of the body
-%   runs; clauses of any other shape are called as they stand. The answers are the same as
-%   calling every r_action clause; only fewer goals run.
+%   (see index_clause/5): their preconditions are checked against the r-state, computed
+%   once. Those in the postcondition forms (preconditions, transition/4, post features) are
+%   matched against the table of every possible move with its post signature, computed once
+%   per state instead of once per r-action; in the induced form, by one hash lookup per
+%   move. Of the others only the rest of the body runs; clauses of any other shape are
+%   called as they stand. r-actions whose id is in Skip are left out before their bodies
+%   run.
 
-solution(M, K, S, RS, H, Moves, Id, A) :-
+solution(q(M, K, S, RS, H, Moves), Skip, Id, A) :-
     (   exact_(H, M, K, RS, Id, Rest),
+        kept(Skip, Id),
         run_rest(Rest, M, S, A)
     ;   subset_(M, K, Pre, Id, Rest),
         ord_subset(Pre, RS),
+        kept(Skip, Id),
         run_rest(Rest, M, S, A)
     ;   general_(M, K, Id, Rest),
+        kept(Skip, Id),
         run_rest(Rest, M, S, A)
     ;   Moves \== [],
-        (   post_exact_(H, M, K, RS, Id, G, Post)
-        ;   post_subset_(M, K, Pre, Id, G, Post),
+        move_solution(M, K, RS, H, Moves, Skip, Id, A)
+    ),
+    ground(A),
+    kept(Skip, Id).
+
+move_solution(M, K, RS, H, Moves, Skip, Id, A) :-
+    (   member(A-Vs, Moves),
+        term_hash(k(H, Vs), HS),
+        sig_(HS, M, K, Id, RS1, Vs1, G),
+        RS1 == RS,
+        Vs1 == Vs,
+        kept(Skip, Id),
+        A = G
+    ;   sig_test_(M, K, Id, Test),
+        kept(Skip, Id),
+        member(A-Vs, Moves),
+        call(M:Test, Vs)
+    ;   (   post_exact_(H, M, K, RS, Id, G, Template)
+        ;   post_subset_(M, K, Pre, Id, G, Template),
             ord_subset(Pre, RS)
         ),
-        member(A-Sig, Moves),
+        kept(Skip, Id),
+        member(A-Vs, Moves),
         A = G,
-        ord_subset(Post, Sig)
-    ),
-    ground(A).
+        Vs = Template
+    ).
 
-% The moves of State with their postcondition values, when an indexed r-action needs them.
-move_table(M, K, S, RS, H, Moves) :-
-    (   (   post_exact_(H, M, K, RS, _, _, _)
-        ;   post_subset_(M, K, Pre, _, _, _),
-            ord_subset(Pre, RS)
-        )
-    ->  findall(PF, M:post_feature(K, PF), PFs),
-        findall(A-Sig, ( M:transition(K, S, A, S2),
-                         post_signature(PFs, M, S, S2, Sig) ),
-                Moves0),
-        sort(Moves0, Moves)
+% An id the clause itself binds is checked once its body has run.
+kept([], _) :- !.
+kept(Skip, Id) :-
+    (   var(Id)
+    ->  true
+    ;   \+ memberchk(Id, Skip)
+    ).
+
+%   move_table(+M, +K, +S, +RS, +H, ?Pattern, -Moves) is det.
+%
+%   Action-Values for every move of State that unifies with Pattern, when an indexed
+%   r-action needs them ([] otherwise).
+
+move_table(M, K, S, RS, H, Pattern, Moves) :-
+    (   needs_moves(M, K, RS, H)
+    ->  signature_goal(M, K, Goal),
+        findall(Pattern-Vs,
+                ( M:transition(K, S, Pattern, S2),
+                  call(Goal, S, S2, Vs) ),
+                Moves)
     ;   Moves = []
     ).
 
-% Every value of every post feature (a failing one contributes none), as a sorted set.
-post_signature(PFs, M, S1, S2, Sig) :-
-    findall(Atom, ( member(F, PFs),
-                    call(M:F, S1, S2, V),
-                    Atom =.. [F, V] ),
-            Atoms),
-    sort(Atoms, Sig).
+needs_moves(M, K, RS, H) :-
+    (   sig_rstate_(H, M, K, RS)
+    ;   sig_test_(M, K, _, _)
+    ;   post_exact_(H, M, K, RS, _, _, _)
+    ;   post_subset_(M, K, Pre, _, _, _),
+        ord_subset(Pre, RS)
+    ),
+    !.
+
+%!  post_values(+Domain, +Kind, +State1, +State2, -Values) is det.
+%
+%   The post signature of the move from State1 to State2: the value of every post_feature/2
+%   of Kind, in declaration order, by the domain's post_signature/4 when it has one. Raises
+%   like rstate/4 when a post feature (or post_signature/4) has no value, several or a
+%   non-ground one.
+
+post_values(M, K, S1, S2, Values) :-
+    signature_goal(M, K, Goal),
+    call(Goal, S1, S2, Values).
+
+signature_goal(M, K, Goal) :-
+    post_features(M, K, PFs),
+    (   PFs == []
+    ->  Goal = no_post_values
+    ;   current_predicate(M:post_signature/4)
+    ->  length(PFs, N),
+        Goal = hook_values(M, K, N)
+    ;   Goal = feature_values(M, PFs)
+    ).
+
+no_post_values(_, _, []).
+
+hook_values(M, K, N, S1, S2, Values) :-
+    findall(Vs, M:post_signature(K, S1, S2, Vs), Found),
+    single_value(Found, M:post_signature, S1, Values),
+    (   length(Values, N)
+    ->  true
+    ;   throw(error(relrl_feature(not_one_value_per_post_feature(N), M:post_signature), S1))
+    ).
+
+feature_values(M, PFs, S1, S2, Values) :-
+    maplist(post_value(M, S1, S2), PFs, Values).
+
+post_value(M, S1, S2, F, V) :-
+    findall(V0, call(M:F, S1, S2, V0), Vs),
+    single_value(Vs, M:F, S1, V).
+
+post_features(M, K, PFs) :-
+    (   current_predicate(M:post_feature/2)
+    ->  findall(F, M:post_feature(K, F), PFs)
+    ;   PFs = []
+    ).
 
 run_rest(rest4(S, A, Goal), M, S, A) :-
     call(M:Goal).
 run_rest(rest5(S, A, _, Goal), M, S, A) :-
     call(M:Goal).
 
-:- dynamic exact_/6, subset_/5, general_/4, post_exact_/7, post_subset_/6, compiled_gen_/3.
+%   The index, per domain module and kind (a cache of the clause database):
+%
+%     exact_(Hash, M, K, Pre, Id, Rest)      preconditions fixing the r-state, then Rest
+%     subset_(M, K, Pre, Id, Rest)           preconditions on some features, then Rest
+%     general_(M, K, Id, Call)               any other clause, called as it stands
+%     sig_(SigHash, M, K, Id, RS, Values, G) the induced form: r-state, post signature and
+%                                            generalized action; SigHash of k(Hash, Values)
+%     sig_rstate_(Hash, M, K, RS)            some sig_/7 row has r-state RS
+%     sig_test_(M, K, Id, Test)              signature_test/3
+%     post_exact_(Hash, M, K, Pre, Id, G, T) other postcondition forms: T has the required
+%     post_subset_(M, K, Pre, Id, G, T)      values and a variable for every other one
+%     compiled_gen_(M, K, Generation)        the database generation indexed
+%     next_id_(M, K, Generation, Id)         the next free id of Kind at Generation
+
+:- dynamic exact_/6, subset_/5, general_/4, sig_/7, sig_rstate_/4, sig_test_/4,
+           post_exact_/7, post_subset_/6, compiled_gen_/3, next_id_/4.
 
 compiled(M, K) :-
     generation(M, Gen),
@@ -175,16 +294,19 @@ compiled(M, K) :-
     ;   compile_kind(M, K, Gen)
     ).
 
-generation(M, g(G4, G5, GF)) :-
+% Only the last-modified generations: number_of_clauses counts the clauses of a dynamic
+% predicate one by one (20 us each call with 8,000 r-actions).
+generation(M, g(G4, G5, GF, GP, GT)) :-
     predicate_generation(M, r_action, 4, G4),
     predicate_generation(M, r_action, 5, G5),
-    predicate_generation(M, feature, 2, GF).
+    predicate_generation(M, feature, 2, GF),
+    predicate_generation(M, post_feature, 2, GP),
+    predicate_generation(M, signature_test, 3, GT).
 
 predicate_generation(M, Name, Arity, G) :-
     functor(H, Name, Arity),
-    (   predicate_property(M:H, number_of_clauses(N)),
-        predicate_property(M:H, last_modified_generation(G0))
-    ->  G = N-G0
+    (   predicate_property(M:H, last_modified_generation(G0))
+    ->  G = G0
     ;   G = none
     ).
 
@@ -192,86 +314,157 @@ compile_kind(M, K, Gen) :-
     retractall(exact_(_, M, K, _, _, _)),
     retractall(subset_(M, K, _, _, _)),
     retractall(general_(M, K, _, _)),
+    retractall(sig_(_, M, K, _, _, _, _)),
+    retractall(sig_rstate_(_, M, K, _)),
+    retractall(sig_test_(M, K, _, _)),
     retractall(post_exact_(_, M, K, _, _, _, _)),
     retractall(post_subset_(M, K, _, _, _, _)),
     retractall(compiled_gen_(M, K, _)),
-    findall(F, M:feature(K, F), Fs0),
-    sort(Fs0, Fs),
+    kind_info(M, K, Info),
     (   current_predicate(M:r_action/4)
     ->  forall(clause(M:r_action(Id, K, S, A), Body),
-               compile_clause(M, K, Fs, Id, S, rest4(S, A, Rest), Rest, Body))
+               index_clause(Info, M, K, r_action(Id, K, S, A), Body))
     ;   true
     ),
     (   current_predicate(M:r_action/5)
     ->  forall(clause(M:r_action(Id, K, S, A, S2), Body),
-               compile_clause(M, K, Fs, Id, S, rest5(S, A, S2, Rest), Rest, Body))
+               index_clause(Info, M, K, r_action(Id, K, S, A, S2), Body))
     ;   true
     ),
     assertz(compiled_gen_(M, K, Gen)).
 
-compile_clause(M, K, Fs, Id, S, RestTerm, Rest, Body0) :-
-    % clause/2 returns M:Body for every clause once one has another body module (a file of
-    % r-actions written as M:Head :- M:Goal from another module).
-    strip_module_of(Body0, M, Body),
+kind_info(M, K, info(Fs, PFs)) :-
+    findall(F, M:feature(K, F), Fs0),
+    sort(Fs0, Fs),
+    post_features(M, K, PFs).
+
+%   index_clause(+Info, +M, +K, +Head, +Body) is det.
+%
+%   Add the index row of one r_action clause of Kind (Head :- Body, as clause/2 gives it).
+
+index_clause(info(Fs, PFs), M, K, Head, Body) :-
     conj_list(Body, Goals),
-    (   integer(Id),
-        var(S),
-        \+ memberchk(!, Goals),
+    arg(1, Head, Id),
+    (   Head = r_action(_, _, _, _, _),
+        nonvar(Id),
+        signature_test_of(M, K, Id, Test)
+    ->  (   sig_test_(M, K, Id, _)
+        ->  true
+        ;   assertz(sig_test_(M, K, Id, Test))
+        )
+    ;   integer(Id),
+        indexable_head(Head, S),
+        \+ has_cut(Goals),
         pre_goals(Goals, M, S, Fs, Pre0, RestGoals)
     ->  sort(Pre0, Pre),
-        (   RestTerm = rest5(S, A, S2, _),
-            post_shape(RestGoals, M, K, S, A, S2, Post)
-        ->  (   exact_pre(Pre, Fs)
-            ->  term_hash(Pre, H),
-                assertz(post_exact_(H, M, K, Pre, Id, A, Post))
-            ;   assertz(post_subset_(M, K, Pre, Id, A, Post))
-            )
+        (   Head = r_action(_, _, _, A, S2),
+            post_shape(RestGoals, M, K, S, A, S2, PFs, Template)
+        ->  index_post(M, K, Fs, Pre, Id, A, Template)
         ;   list_conj(RestGoals, Rest),
+            rest_term(Head, Rest, RestTerm),
             (   exact_pre(Pre, Fs)
             ->  term_hash(Pre, H),
                 assertz(exact_(H, M, K, Pre, Id, RestTerm))
             ;   assertz(subset_(M, K, Pre, Id, RestTerm))
             )
         )
-    ;   (   RestTerm = rest4(S, A, _)
-        ->  General = rest4(S, A, r_action(Id, K, S, A))
-        ;   RestTerm = rest5(S, A, S2, _),
-            General = rest5(S, A, S2, r_action(Id, K, S, A, S2))
-        ),
+    ;   rest_term(Head, Head, General),
         assertz(general_(M, K, Id, General))
     ).
 
-% transition(K, S, A, S2) followed only by post features F(S, S2, Value), Value ground.
-post_shape([T0|Goals], M, K, S, A, S2, Post) :-
+signature_test_of(M, K, Id, Test) :-
+    current_predicate(M:signature_test/3),
+    M:signature_test(K, Id, Test),
+    !.
+
+indexable_head(r_action(_, _, S, _), S) :-
+    var(S).
+indexable_head(r_action(_, _, S, _, S2), S) :-
+    var(S),
+    var(S2),
+    S \== S2.
+
+rest_term(r_action(_, _, S, A), Goal, rest4(S, A, Goal)).
+rest_term(r_action(_, _, S, A, S2), Goal, rest5(S, A, S2, Goal)).
+
+index_post(M, K, Fs, Pre, Id, G, Template) :-
+    (   exact_pre(Pre, Fs)
+    ->  term_hash(Pre, H),
+        (   ground(Template)
+        ->  term_hash(k(H, Template), HS),
+            assertz(sig_(HS, M, K, Id, Pre, Template, G)),
+            (   sig_rstate_(H, M, K, Pre)
+            ->  true
+            ;   assertz(sig_rstate_(H, M, K, Pre))
+            )
+        ;   assertz(post_exact_(H, M, K, Pre, Id, G, Template))
+        )
+    ;   assertz(post_subset_(M, K, Pre, Id, G, Template))
+    ).
+
+% transition(K, S, A, S2) followed only by post features F(S, S2, Value), Value ground and
+% one value per feature. Template lists, per post feature in declaration order, its
+% required value, or a fresh variable when the clause does not mention it.
+post_shape([T0|Goals], M, K, S, A, S2, PFs, Template) :-
     strip_module_of(T0, M, T),
     nonvar(T),
     T = transition(K0, S0, A0, S20),
     K0 == K, S0 == S, A0 == A, S20 == S2,
-    current_predicate(M:post_feature/2),
-    findall(F, M:post_feature(K, F), PFs),
-    post_atoms(Goals, M, S, S2, PFs, Post0),
-    sort(Post0, Post).
+    term_variables(A, AVs),
+    \+ ( member(V, AVs), ( V == S ; V == S2 ) ),
+    post_pairs(Goals, M, S, S2, PFs, Pairs),
+    maplist(template_value(Pairs), PFs, Template).
 
-post_atoms([], _, _, _, _, []).
-post_atoms([G0|Gs], M, S, S2, PFs, [Atom|Atoms]) :-
+post_pairs([], _, _, _, _, []).
+post_pairs([G0|Gs], M, S, S2, PFs, [F-V|Pairs]) :-
     strip_module_of(G0, M, G),
     compound(G),
     compound_name_arguments(G, F, [S0, S20, V]),
     S0 == S, S20 == S2,
     ground(V),
     memberchk(F, PFs),
-    Atom =.. [F, V],
-    post_atoms(Gs, M, S, S2, PFs, Atoms).
+    post_pairs(Gs, M, S, S2, PFs, Pairs).
+
+% Two different required values of one feature: no template (the clause runs as it stands).
+template_value(Pairs, F, V) :-
+    findall(V0, member(F-V0, Pairs), Vs0),
+    sort(Vs0, Vs),
+    (   Vs == []
+    ->  true
+    ;   Vs = [V]
+    ).
+
+%   conj_list(+Body, -Goals) is det.
+%
+%   The goals of a clause body, each qualified by the module it runs in when that is not the
+%   clause's own. clause/2 returns M:Body for every clause once one has another body module,
+%   and Ctx:(M:G1, M:G2) for a clause written as M:Head :- M:G1, M:G2 in module Ctx; the
+%   innermost qualifier decides.
 
 conj_list(Body, Goals) :-
+    conj_list(Body, none, Goals).
+
+conj_list(Body, Ctx, Goals) :-
     (   nonvar(Body), Body = (A, B)
-    ->  conj_list(A, GA),
-        conj_list(B, GB),
+    ->  conj_list(A, Ctx, GA),
+        conj_list(B, Ctx, GB),
         append(GA, GB, Goals)
+    ;   nonvar(Body), Body = Q:Inner, atom(Q)
+    ->  conj_list(Inner, Q, Goals)
     ;   Body == true
     ->  Goals = []
-    ;   Goals = [Body]
+    ;   Ctx == none
+    ->  Goals = [Body]
+    ;   Goals = [Ctx:Body]
     ).
+
+has_cut(Goals) :-
+    member(G, Goals),
+    (   G == !
+    ->  true
+    ;   nonvar(G), G = _:C, C == !
+    ),
+    !.
 
 % The leading goals F(S, Value) with F a feature of the kind and Value ground.
 pre_goals([G0|Gs], M, S, Fs, [Atom|Pre], Rest) :-
@@ -296,6 +489,76 @@ strip_module_of(G0, M, G) :-
 exact_pre(Pre, Fs) :-
     findall(F, (member(A, Pre), functor(A, F, 1)), Names),
     msort(Names, Fs).
+
+%   add_r_action(+M, +K, +Clause) is det.
+%
+%   Assert Clause, an r-action of kind K, at the end of its predicate. Where the index (and
+%   the next-id cache) was up to date, only this clause is added to it: cloning asserts
+%   thousands of clauses one at a time, and rebuilding after each would make it quadratic.
+%   The clause cannot change the index of another kind, which only moves to the new
+%   generation.
+
+add_r_action(M, K, Clause) :-
+    generation(M, Gen0),
+    assertz(M:Clause, Ref),
+    generation(M, Gen),
+    forall(retract(compiled_gen_(M, K1, Gen0)),
+           (   (   K1 == K
+               ->  clause(M:Head, Body, Ref),
+                   kind_info(M, K, Info),
+                   index_clause(Info, M, K, Head, Body)
+               ;   true
+               ),
+               assertz(compiled_gen_(M, K1, Gen))
+           )),
+    (   retract(next_id_(M, K, Gen0, Next0))
+    ->  clause(M:Head1, _, Ref),
+        arg(1, Head1, Id),
+        (   integer(Id)
+        ->  Next is max(Next0, Id + 1)
+        ;   Next = Next0
+        ),
+        assertz(next_id_(M, K, Gen, Next))
+    ;   true
+    ).
+
+%!  r_action_post(+Domain, +Kind, ?Id, ?Feature, ?Value) is nondet.
+%
+%   Indexed postcondition r-action Id of Kind requires post feature Feature to have Value
+%   after the move (r-actions in another shape, or answered by signature_test/3, have no
+%   such rows).
+
+r_action_post(M, K, Id, F, V) :-
+    compiled(M, K),
+    post_features(M, K, PFs),
+    indexed_post(M, K, Id, _, Template),
+    nth1(I, PFs, F),
+    nth1(I, Template, V0),
+    nonvar(V0),
+    V = V0.
+
+%!  r_action_general(+Domain, +Kind, ?Id, -General) is nondet.
+%
+%   The generalized action of indexed postcondition r-action Id of Kind (see
+%   r_action_post/5): what its instantiations unify with.
+
+r_action_general(M, K, Id, G) :-
+    compiled(M, K),
+    indexed_post(M, K, Id, G, _).
+
+%!  r_action_postcondition(+Domain, +Kind, ?Id, -General, -Post) is nondet.
+%
+%   r_action_general/4 with Post, the Feature-Value pairs r_action_post/5 gives for Id.
+
+r_action_postcondition(M, K, Id, G, Post) :-
+    r_action_general(M, K, Id, G),
+    findall(F-V, r_action_post(M, K, Id, F, V), Post).
+
+indexed_post(M, K, Id, G, Template) :-
+    (   sig_(_, M, K, Id, _, Template, G)
+    ;   post_exact_(_, M, K, _, Id, G, Template)
+    ;   post_subset_(M, K, _, Id, G, Template)
+    ).
 
 %!  rstate_and_actions(+Domain, +Kind, +State, -RState, -Applicable) is det.
 %
@@ -341,19 +604,25 @@ interned(N, T) :-
 
 %!  covering_r_action(+Domain, +Kind, +State, +Action, -Id) is semidet.
 %
-%   Id is the smallest existing r-action of Kind that has Action among its instantiations
-%   in State.
+%   Id is the smallest existing r-action of Kind, fallbacks (fallback/1) left out, that has
+%   Action among its instantiations in State.
 
 covering_r_action(M, K, S, A, Id) :-
     rstate(M, K, S, RS),
-    lookup(M, K, S, RS, H, Moves),
-    aggregate_all(min(I), solution_for(M, K, S, RS, H, Moves, A, I), Id),
+    fallbacks(M, Skip),
+    % A ground action needs the signature of its own moves only.
+    (   ground(A)
+    ->  Pattern = A
+    ;   true
+    ),
+    lookup(M, K, S, RS, Pattern, Q),
+    aggregate_all(min(I), solution_for(Q, Skip, A, I), Id),
     integer(Id).
 
-solution_for(M, K, S, RS, H, Moves, A, Id) :-
+solution_for(Q, Skip, A, Id) :-
     (   ground(A)
-    ->  solution(M, K, S, RS, H, Moves, Id, A)
-    ;   solution(M, K, S, RS, H, Moves, Id, A1),
+    ->  solution(Q, Skip, Id, A)
+    ;   solution(Q, Skip, Id, A1),
         A1 =@= A
     ).
 
@@ -369,7 +638,7 @@ induce(M, K, S, A, Result) :-
     (   covering_r_action(M, K, S, A, Id)
     ->  Result = existing(Id)
     ;   new_clause(M, K, S, A, Id, Clause),
-        assertz(M:Clause),
+        add_r_action(M, K, Clause),
         Result = new(Id, Clause)
     ).
 
@@ -395,8 +664,9 @@ new_clause(M, K, S, A, Id, Clause) :-
         ->  true
         ;   domain_error(relrl_possible_action(M:K), A)
         ),
-        findall(F, M:post_feature(K, F), PFs),
-        maplist(post_atom(M, S, S2), PFs, PostAtoms),
+        post_features(M, K, PFs),
+        post_values(M, K, S, S2, Values),
+        maplist(post_atom, PFs, Values, PostAtoms),
         maplist(pre_goal(S1), RState, Pre),
         maplist(post_goal(S1, S2v), PostAtoms, Post),
         append([Pre, [transition(K, S1, G, S2v)], Post], Goals),
@@ -419,9 +689,7 @@ generalized(M, K, A, G) :-
     ;   G = A
     ).
 
-post_atom(M, S1, S2, F, Atom) :-
-    findall(V, call(M:F, S1, S2, V), Vs),
-    single_value(Vs, M:F, S1, V),
+post_atom(F, V, Atom) :-
     Atom =.. [F, V].
 
 pre_goal(S, Atom, Goal) :-
@@ -436,12 +704,21 @@ list_conj([], true).
 list_conj([G], G) :- !.
 list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
+% Cached per generation: finding the largest id reads every clause (milliseconds with
+% thousands of r-actions), and add_r_action/3 keeps the cache current.
 next_id(M, K, Id) :-
-    findall(I, r_action_head_id(M, K, I), Ids),
-    (   Ids == []
-    ->  Id = 1
-    ;   max_list(Ids, Max),
-        Id is Max + 1
+    generation(M, Gen),
+    (   next_id_(M, K, Gen0, Id0),
+        Gen0 == Gen
+    ->  Id = Id0
+    ;   findall(I, r_action_head_id(M, K, I), Ids),
+        (   Ids == []
+        ->  Id = 1
+        ;   max_list(Ids, Max),
+            Id is Max + 1
+        ),
+        retractall(next_id_(M, K, _, _)),
+        assertz(next_id_(M, K, Gen, Id))
     ).
 
 r_action_head_id(M, K, Id) :-
@@ -494,7 +771,7 @@ add_combo_action(M, K, Atoms, A, Acc0, Acc) :-
     ->  Acc = Acc0
     ;   next_id(M, K, Id),
         Clause = (r_action(Id, K, S, A) :- Body),
-        assertz(M:Clause),
+        add_r_action(M, K, Clause),
         Acc = [Clause|Acc0]
     ).
 
@@ -539,27 +816,30 @@ clause_text(M, Clause, Text) :-
 
 %!  policy_facts_text(+Domain, +Entries, -Text) is det.
 %
-%   Entries is a list of q(RState, Id, Value) and best_r_action(RState, Id) terms; Text is
-%   the consultable file that defines them as facts of Domain.
+%   Entries is a list of q_default(Kind, Value), q(RState, Id, Value) and
+%   best_r_action(RState, Id) terms; Text is the consultable file that defines them as
+%   facts of Domain.
 
 policy_facts_text(M, Entries, Text) :-
     with_output_to(string(Text),
-                   ( format(":- dynamic ~q:q/3, ~q:best_r_action/2.~n", [M, M]),
-                     format(":- multifile ~q:q/3, ~q:best_r_action/2.~n~n", [M, M]),
+                   ( format(":- dynamic ~q:q/3, ~q:q_default/2, ~q:best_r_action/2.~n",
+                            [M, M, M]),
+                     format(":- multifile ~q:q/3, ~q:q_default/2, ~q:best_r_action/2.~n~n",
+                            [M, M, M]),
                      forall(member(E, Entries), portray_clause(M:E))
                    )).
 
 %!  best_action(+Domain, +Kind, +State, -Id, -Actions) is semidet.
 %
-%   The policy's choice in State: the applicable r-action with the highest exported
-%   Q-value for the r-state of State, with its ground instantiations. Last-resort
-%   r-actions (last_resort/1) count only when no other r-action applies.
+%   The policy's choice in State, with its ground instantiations: the greedy rule (see
+%   best_scored/6) over the applicable r-actions, last-resort r-actions (last_resort/1)
+%   counting only when no other r-action applies.
 
 best_action(M, K, S, Id, Actions) :-
     rstate_and_actions(M, K, S, RS, App0),
     last_resorts(M, Last),
     without_last_resorts(Last, App0, App),
-    best_scored(M, RS, App, Id, Actions).
+    best_scored(M, K, RS, App, Id, Actions).
 
 %!  best_fresh_action(+Domain, +Kind, +State, +Visited, -Id, -Actions) is semidet.
 %
@@ -583,7 +863,7 @@ best_fresh_action(M, K, S, Visited, Id, Actions) :-
     ->  without_last_resorts(Last, App, Offered)
     ;   without_last_resorts(Last, FreshApp0, Offered)
     ),
-    best_scored(M, RS, Offered, Id, Actions).
+    best_scored(M, K, RS, Offered, Id, Actions).
 
 %!  last_resorts(+Domain, -Ids) is det.
 %
@@ -592,6 +872,18 @@ best_fresh_action(M, K, S, Visited, Id, Actions) :-
 last_resorts(M, Ids) :-
     (   current_predicate(M:last_resort/1)
     ->  findall(I, M:last_resort(I), Ids0),
+        sort(Ids0, Ids)
+    ;   Ids = []
+    ).
+
+%!  fallbacks(+Domain, -Ids) is det.
+%
+%   The sorted ids of Domain's fallback/1 facts ([] when it has none): r-actions that never
+%   cover an expert's action (covering_r_action/5).
+
+fallbacks(M, Ids) :-
+    (   current_predicate(M:fallback/1)
+    ->  findall(I, M:fallback(I), Ids0),
         sort(Ids0, Ids)
     ;   Ids = []
     ).
@@ -611,17 +903,30 @@ leads_into(M, K, S, Visited, A) :-
     memberchk(S2, Visited),
     !.
 
-best_scored(M, RS, App, Id, Actions) :-
-    findall(Q-I-As,
-            ( member(I-As, App),
-              (   current_predicate(M:q/3), M:q(RS, I, Q0)
-              ->  Q = Q0
-              ;   Q = -1.0e300
-              )
-            ),
-            Scored),
-    Scored \== [],
-    max_member(_-Id-Actions, Scored).
+%   The greedy rule, the same as pyrelrl's (pyrelrl.learn.policy.greedy): the highest
+%   Q-value, a pair without a q/3 fact valued at its kind's q_default/2 (-1.0e300 for a
+%   policy exported without one), and on equal values the lowest id (App is sorted by id,
+%   so the first of equals is kept).
+best_scored(M, K, RS, App, Id, Actions) :-
+    App \== [],
+    (   current_predicate(M:q_default/2), M:q_default(K, D0)
+    ->  Default = D0
+    ;   Default = -1.0e300
+    ),
+    foldl(better_scored(M, RS, Default), App, none, best(_, Id, Actions)).
+
+better_scored(M, RS, Default, I-As, Best0, Best) :-
+    (   current_predicate(M:q/3), M:q(RS, I, Q0)
+    ->  Q = Q0
+    ;   Q = Default
+    ),
+    (   Best0 == none
+    ->  Best = best(Q, I, As)
+    ;   Best0 = best(BestQ, _, _),
+        Q > BestQ
+    ->  Best = best(Q, I, As)
+    ;   Best = Best0
+    ).
 
 %!  check_domain(+Domain, -Problems) is det.
 %

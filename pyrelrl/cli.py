@@ -1,36 +1,26 @@
-"""The ``pyrelrl`` command: core commands here, one sub-command group per domain."""
+"""The ``pyrelrl`` command: core commands, then each registered domain's own group."""
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 from collections.abc import Sequence
 
 from pyrelrl.errors import PyrelrlError
 
-# Each domain package may provide ``cli.register(subparsers)``; a domain that is not
-# importable (missing optional piece) simply does not appear.
-DOMAIN_CLIS = ("pyrelrl.krk.cli", "pyrelrl.flight.cli", "pyrelrl.robot.cli")
-
 
 def build_parser() -> argparse.ArgumentParser:
+    from pyrelrl import core_cli, registry
+
     parser = argparse.ArgumentParser(
         prog="pyrelrl",
         description="Relational reinforcement learning with r-states and r-actions in Prolog.",
+        epilog="registered domains: " + ", ".join(registry.names()) + " (pyrelrl domains)",
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    from pyrelrl import core_cli
-
     core_cli.register(sub)
-    for name in DOMAIN_CLIS:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as e:
-            if e.name != name:
-                raise
-            continue
-        module.register(sub)
+    for name in registry.names():
+        registry.get(name).add_commands(sub)
     return parser
 
 

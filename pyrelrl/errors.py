@@ -32,3 +32,8 @@ class TraceError(InputError):
 
 class CheckpointError(InputError):
     """A checkpoint is missing, truncated, fails its checksum or belongs to another run."""
+
+
+class DomainInUseError(PyrelrlError):
+    """A second :class:`~pyrelrl.learn.Domain` on a module that already has an open one (the
+    Prolog engine is shared by the process), or a closed Domain asked to change clauses."""

@@ -9,7 +9,7 @@ import pytest
 
 from pyrelrl.engine import BACKENDS, get_prolog
 
-TOY_RULES = Path(__file__).parent / "toy" / "rules.pl"
+TOY_RULES = Path(__file__).resolve().parent.parent / "examples" / "gridworld" / "rules.pl"
 _backend_counts: collections.Counter[str] = collections.Counter()
 
 

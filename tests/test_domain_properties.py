@@ -7,26 +7,22 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from pyrelrl.core_cli import sampler_for
+from pyrelrl import registry
 from pyrelrl.engine import get_prolog
 from pyrelrl.learn import Domain
-from pyrelrl.paths import domain_dir
 
-DOMAINS = [
-    name
-    for name in ("krk", "flight", "robot")
-    if sampler_for(name) is not None and (domain_dir(name) / "rules.pl").exists()
-]
+DOMAINS = [name for name in registry.names() if registry.get(name).has_sampler()]
 
 
 @pytest.fixture(scope="module", params=DOMAINS)
 def shipped(request):
-    name = request.param
-    d = Domain(domain_dir(name) / "rules.pl", prolog=get_prolog("janus"))
-    for learned in sorted((domain_dir(name) / "policies").glob("*/learned.pl")):
+    spec = registry.get(request.param)
+    d = Domain(spec.rules(), prolog=get_prolog("janus"))
+    for learned in sorted((spec.folder() / "policies").glob("*/learned.pl")):
         d.prolog.consult(learned)
-    yield name, d
+    yield spec, d
     d.reset_learned()
+    d.close()
 
 
 def _postcondition_kind(d: Domain, kind: str) -> bool:
@@ -47,10 +43,9 @@ def _postcondition_kind(d: Domain, kind: str) -> bool:
 )
 @given(seed=st.integers(0, 2**31 - 1))
 def test_each_state_has_one_r_state_and_consistent_r_actions(shipped, seed):
-    name, d = shipped
-    sample = sampler_for(name)
+    spec, d = shipped
     for kind in d.kinds():
-        states = sample(kind, 12, seed)
+        states = spec.sample_states(kind, 12, seed)
         for s in states:
             rs = d.rstate(kind, s)
             assert len({a.name for a in rs}) == len(rs) == len(d.features(kind))

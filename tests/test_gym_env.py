@@ -9,10 +9,10 @@ gymnasium = pytest.importorskip("gymnasium")
 
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
+from examples.gridworld.gridworld import GridEnv  # noqa: E402
 from pyrelrl.envs.gym import RelationalGymEnv  # noqa: E402
 from pyrelrl.learn import Domain  # noqa: E402
 from tests.conftest import TOY_RULES  # noqa: E402
-from tests.toy.env import GridEnv  # noqa: E402
 
 
 def test_gym_env_masks_and_runs(prolog):

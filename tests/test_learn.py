@@ -8,6 +8,8 @@ import json
 import numpy as np
 import pytest
 
+from examples.gridworld.gridworld import ExpertTeacher, GridEnv, expert_move
+from pyrelrl.engine import Term
 from pyrelrl.errors import CheckpointError
 from pyrelrl.learn import (
     Domain,
@@ -27,7 +29,6 @@ from pyrelrl.learn import (
 )
 from pyrelrl.learn.checkpoint import LATEST, PREVIOUS, load_checkpoint, save_checkpoint
 from tests.conftest import TOY_RULES
-from tests.toy.env import ExpertTeacher, GridEnv, expert_move
 
 
 @pytest.fixture
@@ -35,6 +36,7 @@ def toy(prolog, tmp_path):
     d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
     yield d
     d.reset_learned()
+    d.close()
 
 
 def expert_frames(
@@ -170,23 +172,23 @@ def test_all_r_actions_then_seeding_from_traces(toy):
 
 def test_resume_from_checkpoint_equals_uninterrupted_run(prolog, tmp_path):
     def run(folder, stop_at=None, resume=False):
-        d = Domain(TOY_RULES, prolog=prolog, learned=folder / "learned.pl")
-        env = GridEnv()
-        teacher = ExpertTeacher(env)  # r-actions are induced during training as well
-        agents = {"nav": WatkinsQLambda()}
-        out = train(
-            env,
-            d,
-            agents,
-            episodes=stop_at or 60,
-            seed=11,
-            checkpoint_dir=folder,
-            checkpoint_every=20,
-            resume=resume,
-            progress=False,
-            teacher=teacher,
-        )
-        return agents["nav"].q.to_json(), d.learned.path.read_text(), out
+        with Domain(TOY_RULES, prolog=prolog, learned=folder / "learned.pl") as d:
+            env = GridEnv()
+            teacher = ExpertTeacher(env)  # r-actions are induced during training as well
+            agents = {"nav": WatkinsQLambda()}
+            out = train(
+                env,
+                d,
+                agents,
+                episodes=stop_at or 60,
+                seed=11,
+                run=folder,
+                checkpoint_every=20,
+                resume=resume,
+                progress=False,
+                teacher=teacher,
+            )
+            return agents["nav"].q.to_json(), d.learned.path.read_text(), out
 
     whole_q, whole_learned, whole = run(tmp_path / "a")
     run(tmp_path / "b", stop_at=40)
@@ -200,18 +202,18 @@ def test_resume_from_checkpoint_equals_uninterrupted_run(prolog, tmp_path):
 
 def test_resume_refuses_another_runs_checkpoint(prolog, tmp_path):
     def run(seed, kind="nav", resume=False):
-        d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
-        train(
-            GridEnv(),
-            d,
-            {kind: RQLearning()},
-            episodes=4,
-            seed=seed,
-            checkpoint_dir=tmp_path,
-            checkpoint_every=2,
-            resume=resume,
-            progress=False,
-        )
+        with Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl") as d:
+            train(
+                GridEnv(),
+                d,
+                {kind: RQLearning()},
+                episodes=4,
+                seed=seed,
+                run=tmp_path,
+                checkpoint_every=2,
+                resume=resume,
+                progress=False,
+            )
 
     run(seed=1)
     before = sorted(p.read_bytes() for p in tmp_path.iterdir() if p.is_file())
@@ -283,3 +285,16 @@ def test_avoid_revisits_needs_an_env_that_can_tell(toy):
     env = GridEnv()
     with pytest.raises(TypeError, match="revisits"):
         run_episode(env, toy, {"nav": RQLearning()}, np.random.default_rng(0), avoid_revisits=True)
+
+
+def test_a_learned_file_attached_and_saved_again_is_unchanged(prolog, tmp_path):
+    path = tmp_path / "learned.pl"
+    with Domain(TOY_RULES, prolog=prolog, learned=path) as d:
+        frames = [((0, 0, 5, 5), "north"), ((5, 5, 0, 0), "south"), ((0, 5, 5, 0), "east")]
+        for i, (cells, move) in enumerate(frames):
+            d.induce("nav", Term("grid", *cells, 6), Term("move", move), f"frame {i}")
+    before = path.read_text()
+    assert before.count("% r-action") == 3
+    with Domain(TOY_RULES, prolog=prolog, learned=path) as d:
+        d.learned.save()
+    assert path.read_text() == before

@@ -25,6 +25,7 @@ SCRIPT = textwrap.dedent("""
         d = Domain(rules, prolog=get_prolog(backend))
         d.induce("k", Term("s", 3), "go")
         print(backend, d.rstate_and_actions("k", Term("s", 5)))
+        d.close()  # one open Domain per module: the backends share the engine
 """)
 
 RULES = textwrap.dedent("""

@@ -38,7 +38,8 @@ def test_kill_9_then_resume_gives_the_uninterrupted_q_table(tmp_path):
     for _ in range(3):  # kill at random moments, each time after at least one checkpoint
         proc = subprocess.Popen(_job(broken, "--resume"), env=env, cwd=ROOT)
         deadline = time.monotonic() + 60
-        while not (broken / "ckpt" / "checkpoint.json").exists() and proc.poll() is None:
+        checkpoint = broken / "ckpt" / "checkpoints" / "checkpoint.json"
+        while not checkpoint.exists() and proc.poll() is None:
             if time.monotonic() > deadline:
                 break
             time.sleep(0.02)

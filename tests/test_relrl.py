@@ -6,7 +6,8 @@ import subprocess
 
 import pytest
 
-from pyrelrl.engine import FeatureError, PrologLoadError, PrologTimeout, Term, t
+from pyrelrl.engine import FeatureError, PrologLoadError, PrologTimeout, Term, Var, qualified, t
+from pyrelrl.errors import DomainInUseError
 from pyrelrl.learn import Domain, QTable, export_policy
 from pyrelrl.paths import prolog_dir
 from tests.conftest import TOY_RULES
@@ -25,7 +26,9 @@ def toy(prolog, tmp_path):
     d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
     d.reset_learned()
     yield d
-    d.reset_learned()
+    if not d.closed:
+        d.reset_learned()
+        d.close()
 
 
 def test_rstate_is_sorted_set_of_feature_atoms(toy):
@@ -216,15 +219,44 @@ def test_domain_declaration_problems_are_reported(prolog, backend, tmp_path):
     assert info.value.path == str(rules)
 
 
+def _naive(prolog, module, s) -> dict[str, dict[int, set]]:
+    """Per kind, what calling every r_action clause gives in state ``s``."""
+    A = Var("A")
+    naive: dict[str, dict[int, set]] = {}
+    for kind, goal in (
+        ("nav", t("r_action", Var("I"), "nav", s, A)),
+        ("navp", t("r_action", Var("I"), "navp", s, A, Var("_"))),
+    ):
+        naive[kind] = {}
+        for r in prolog.query_all(t(",", qualified(module, goal), t("ground", A))):
+            naive[kind].setdefault(r["I"], set()).add(r["A"])
+    return naive
+
+
+def _check_every_state(toy, prolog) -> None:
+    for x in range(6):
+        for y in range(6):
+            for gx, gy in ((3, 3), (0, 5)):
+                s = grid(x, y, gx, gy)
+                naive = _naive(prolog, toy.module, s)
+                for kind in ("nav", "navp"):
+                    got = {i: set(v) for i, v in toy.applicable(kind, s).items()}
+                    assert got == naive[kind], (kind, s)
+                    _, app = toy.rstate_and_actions(kind, s)
+                    assert {i: set(v) for i, v in app.items()} == naive[kind], (kind, s)
+
+
 def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
     """relrl indexes r-actions whose bodies start with feature goals; the answers must be
-    exactly those of calling each r_action clause (exact, partial and general bodies)."""
-    from pyrelrl.engine import Var
-
-    S, A = Var("S"), Var("A")
+    exactly those of calling each r_action clause (exact, partial and general bodies; the
+    induced postcondition form, other postcondition forms and a signature_test/3 one), both
+    while induction extends the index clause by clause and after a rebuild."""
+    S, S2 = Var("S"), Var("S2")
     toy.all_r_actions("nav")
     for x in range(6):
         toy.induce("navp", grid(x, 2, 3, 3), move("north"))
+        toy.induce("navp", grid(x, 0, 3, 3), move("west"))
+    _check_every_state(toy, prolog)  # the index as induce/5 extended it
     # partial preconditions, a non-feature goal, and a cut: every shape of body
     partial = t(":-", t("r_action", 200, "nav", S, move("north")), t("goal_y", S, "north"))
     other = t(
@@ -233,21 +265,135 @@ def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
         t(",", t("goal_x", S, "east"), t("wall", S, "no")),
     )
     cut = t(":-", t("r_action", 202, "nav", S, move("west")), t(",", "!", t("goal_x", S, "west")))
-    for clause in (partial, other, cut):
+
+    def post(rid, pre, action, *rest):
+        goals = [*pre, t("transition", "navp", S, action, S2), *rest]
+        body = goals[-1]
+        for g in reversed(goals[:-1]):
+            body = t(",", g, body)
+        return t(":-", t("r_action", rid, "navp", S, action, S2), body)
+
+    closer = t("progress", S, S2, "closer")
+    post_clauses = [
+        post(210, [t("goal_y", S, "north")], move("north"), closer),  # some features, post
+        post(211, [t("goal_x", S, "here"), t("goal_y", S, "here"), t("wall", S, "no")], Var("A")),
+        post(212, [], move(Var("D")), t("progress", S, S2, "same")),  # no preconditions
+        post(213, [], Var("A"), closer),  # answered by its signature test instead
+        post(214, [], Var("A"), closer, t("progress", S, S2, "same")),  # never holds
+    ]
+    for clause in (partial, other, cut, *post_clauses):
         prolog.assertz(clause, module=toy.module)
-    for x in range(6):
-        for y in range(6):
-            for gx, gy in ((3, 3), (0, 5)):
-                s = grid(x, y, gx, gy)
-                naive = {}
-                for kind, goal in (
-                    ("nav", t("r_action", Var("I"), "nav", s, A)),
-                    ("navp", t("r_action", Var("I"), "navp", s, A, Var("_"))),
-                ):
-                    rows = prolog.query_all(goal, module=toy.module)
-                    naive[kind] = {}
-                    for r in rows:
-                        naive[kind].setdefault(r["I"], set()).add(r["A"])
-                for kind in ("nav", "navp"):
-                    got = {i: set(v) for i, v in toy.applicable(kind, s).items()}
-                    assert got == naive[kind], (kind, s)
+    declarations = [
+        t("signature_test", "navp", 213, "closer_signature"),
+        t("closer_signature", ["closer"]),
+    ]
+    for fact in declarations:
+        prolog.assertz(fact, module=toy.module)
+    try:
+        _check_every_state(toy, prolog)
+        assert toy.r_actions_with_post("navp", "progress", "same") >= {212}
+        posts = toy.r_action_posts("navp", [210, 211, 212, 213])
+        assert posts[210][1] == {"progress": "closer"} and posts[211][1] == {}
+        assert posts[212][0] == move(posts[212][0].args[0]) and 213 not in posts
+    finally:
+        for fact in declarations:
+            prolog.retract(fact, module=toy.module)
+
+
+def test_fallbacks_are_offered_but_never_cover(toy, prolog):
+    """A fallback/1 r-action applies like any other, but covering ignores it, so cloning
+    still induces where only a fallback covers the expert's action."""
+    S = Var("S")
+    prolog.assertz(t(":-", t("r_action", 300, "nav", S, move("north")), "true"), module=toy.module)
+    prolog.assertz(t("fallback", 300), module=toy.module)
+    try:
+        assert toy.fallbacks() == {300}
+        s = grid(1, 1, 4, 0)
+        assert toy.rstate_and_actions("nav", s)[1] == {300: [move("north")]}
+        assert toy.covering("nav", s, move("north")) is None
+        res = toy.induce("nav", s, move("north"))
+        assert res.new and res.id == 301
+        assert toy.covering("nav", s, move("north")) == 301
+        assert toy.rstate_and_actions("nav", s)[1] == {300: [move("north")], 301: [move("north")]}
+    finally:
+        prolog.retract(t("fallback", 300), module=toy.module)
+
+
+def test_answer_cache_is_opt_in_and_dropped_when_r_actions_change(toy, prolog):
+    toy.close()
+    s = grid(1, 1, 4, 0)
+    with Domain(TOY_RULES, prolog=prolog, cache_size=2) as d:
+        assert d.rstate_and_actions("nav", s) == (d.rstate("nav", s), {})
+        calls = d.calls
+        d.rstate_and_actions("nav", s)
+        assert d.calls == calls  # answered from the cache
+        d.induce("nav", s, move("east"))
+        assert d.rstate_and_actions("nav", s)[1] == {1: [move("east")]}
+        for x in range(4):  # at most cache_size answers are kept
+            d.rstate_and_actions("nav", grid(x, 2, 4, 0))
+        assert len(d._cache) == 2
+        d.reset_learned()
+    with Domain(TOY_RULES, prolog=prolog) as d:
+        d.rstate_and_actions("nav", s)
+        d.rstate_and_actions("nav", s)
+        assert d.calls == 2 and not d._cache  # off by default
+
+
+def test_a_second_live_domain_on_one_module_is_refused(toy, prolog, tmp_path):
+    """The engine is shared: a second Domain on the module would erase the first one's
+    learned r-actions. It is refused until the first is closed or garbage-collected."""
+    toy.induce("nav", grid(1, 1, 4, 0), move("east"))
+    with pytest.raises(DomainInUseError, match=r"'grid'.*close\(\)"):
+        Domain(TOY_RULES, prolog=prolog)
+    copy = tmp_path / "copy.pl"
+    copy.write_text(TOY_RULES.read_text())
+    with pytest.raises(DomainInUseError, match="grid"):
+        Domain(copy, prolog=prolog)  # another file of the same module
+    assert toy.r_action_ids("nav") == [1]  # untouched
+    toy.close()
+    toy.close()  # idempotent
+    with pytest.raises(DomainInUseError, match="closed"):
+        toy.induce("nav", grid(1, 1, 4, 0), move("south"))
+    with Domain(TOY_RULES, prolog=prolog) as d:
+        assert d.r_action_ids("nav") == []  # a new Domain starts from the rules file
+    assert d.closed
+    d = Domain(TOY_RULES, prolog=prolog)
+    del d  # garbage-collected: does not count
+    Domain(TOY_RULES, prolog=prolog).close()
+
+
+def test_post_features_are_strict_on_the_fast_path(prolog, backend, tmp_path):
+    """A post feature (or post_signature/4) with no value, several or a non-ground one
+    raises when relrl computes post signatures, as a feature does for the r-state."""
+    for name, error in (("fails", "has no value"), ("two", "several values")):
+        rules = tmp_path / f"post_{name}.pl"
+        rules.write_text(BAD_POST.format(b=f"{backend}_{name}", name=name, hook=""))
+        with Domain(rules, prolog=prolog) as d:
+            with pytest.raises(FeatureError, match=error) as info:
+                d.rstate_and_actions("k", 1)
+            assert name in info.value.feature
+            assert d.rstate("k", 1) == (Term("f", "a"),)
+    rules = tmp_path / "post_hook.pl"
+    rules.write_text(
+        BAD_POST.format(b=f"{backend}_hook", name="ok", hook="post_signature(k, _, _, [_]).")
+    )
+    with Domain(rules, prolog=prolog) as d:
+        with pytest.raises(FeatureError, match="non-ground") as info:
+            d.applicable("k", 1)
+        assert "post_signature" in info.value.feature
+
+
+BAD_POST = """
+:- module(bad_post_{b}, []).
+:- dynamic r_action/4, r_action/5.
+:- multifile r_action/4, r_action/5.
+feature(k, f).
+post_feature(k, {name}).
+f(_, a).
+transition(k, S, go, S).
+ok(_, _, x).
+fails(_, _, _) :- fail.
+two(_, _, V) :- member(V, [x, y]).
+{hook}
+r_action(1, k, S, go, S2) :- f(S, a), transition(k, S, go, S2), {name}(S, S2, x).
+"""

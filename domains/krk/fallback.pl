@@ -17,16 +17,21 @@
 %  r-action is, which with avoid_revisits means when every instance of the others leads back
 %  to a position of the game. On 5x5 a white king kept on its edge by the black king
 %  otherwise never moved: the learned r-actions and 900001's first class there are all rook
-%  moves, and the rook ran out of fresh squares. key_r_action(900002, safe_key) lets the
-%  signature index answer it from the per-move keys it computes anyway (it is never chosen
-%  but always applicable, and calling its clause made evaluation about 20% slower).
+%  moves, and the rook ran out of fresh squares. signature_test(krk, 900002, safe_signature)
+%  lets relrl's index answer it from the post signatures it computes anyway (it is never
+%  chosen but always applicable, and calling its clause made evaluation about 20% slower).
+%
+%  Both are declared fallback/1: they would cover every expert move, so they must not count
+%  as covering one, and cloning after this file is consulted still induces r-actions.
 
-:- multifile krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:key_r_action/2.
-:- dynamic krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:key_r_action/2.
+:- multifile krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:fallback/1,
+             krk:signature_test/3.
+:- dynamic krk:r_action/4, krk:r_action/5, krk:last_resort/1, krk:fallback/1,
+           krk:signature_test/3.
 
 %  The clauses are compiled in module krk (krk:(Head :- Body)), not in the loading context:
 %  one r_action clause with another body module makes SWI-Prolog report every later one as
-%  krk:Body, which the signature index then no longer recognises.
+%  krk:Body (relrl's index reads through that, but plain bodies keep listings readable).
 
 krk:(r_action(900001, krk, S1, Move, S2) :-
         fallback_class(S1, Class),
@@ -37,5 +42,7 @@ krk:(r_action(900002, krk, S1, Move, S2) :-
         transition(krk, S1, Move, S2),
         fallback_fits(safe, S1, Move, S2)).
 
+krk:fallback(900001).
+krk:fallback(900002).
 krk:last_resort(900002).
-krk:key_r_action(900002, safe_key).
+krk:signature_test(krk, 900002, safe_signature).

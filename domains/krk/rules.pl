@@ -21,13 +21,11 @@ which side of the black king the white king stands, measured along the box's axe
 needs no cap at all.
 */
 
-:- use_module(library(lists), [member/2, nth0/3, nth1/3]).
-:- use_module(library(apply), [maplist/3, foldl/4]).
-:- use_module(library(pairs), [group_pairs_by_key/2]).
-:- use_module(library(aggregate), [aggregate_all/3]).
+:- use_module(library(lists), [member/2, nth0/3]).
+:- use_module(library(apply), [maplist/4]).
 
-:- dynamic r_action/4, r_action/5, key_r_action/2.
-:- multifile r_action/4, r_action/5, key_r_action/2.
+:- dynamic r_action/4, r_action/5.
+:- multifile r_action/4, r_action/5.
 
 % --- declarations for relrl ----------------------------------------------------------------
 
@@ -437,127 +435,13 @@ rook_guardable(S) :-
     forall(( member(T, Ts), T \== WR, cheb(T, WR, 1) ),
            ( transition(krk, krk(N, WK, WR, T), move(king, _, G), _), cheb(G, WR, 1) )).
 
-%!  safe_key(+Values) is semidet.
-%   The post_key_fast/3 values of a safe move (the outcome comes first): fallback.pl's
-%   key_r_action(900002, safe_key) lets the index answer "every safe move" from the keys it
-%   computes anyway instead of calling that r-action's clause.
-safe_key([Out|_]) :- safe_outcome(Out).
+% --- the post signature, for relrl's index ------------------------------------------------
 
-% --- fast applicability ----------------------------------------------------------------
-
-%   Induced r-actions all have the shape "the full r-state, one piece, every postcondition
-%   equal to a value". reindex/0 records each such clause as a signature row keyed by a
-%   hash, so that fast_rstate_and_actions/3 evaluates the relations once per legal move
-%   instead of once per clause. A clause declared key_r_action(Id, Test) is answered by
-%   Test on the same per-move keys; other clauses (like r-action 0) are called as they are.
-%   The rows are a cache of the clause database, rebuilt whenever its size changes.
-
-:- dynamic r_sig/5, generic_r_action/1, key_sig/2, index_size/1.
-
-%!  reindex is det.
-%   Rebuild the signature index of the r-actions of kind krk.
-reindex :-
-    retractall(r_sig(_, _, _, _, _)),
-    retractall(generic_r_action(_)),
-    retractall(key_sig(_, _)),
-    retractall(index_size(_)),
-    forall(clause(r_action(Id, krk, S1, A, S2), Body),
-           (   key_r_action(Id, Test)
-           ->  assertz(key_sig(Id, Test))
-           ;   index_clause(Id, S1, A, S2, Body)
-           )),
-    forall(clause(r_action(Id, krk, _, _), _), assertz(generic_r_action(Id))),
-    once(clause_count(C)),
-    assertz(index_size(C)).
-
-clause_count(C) :-
-    predicate_property(r_action(_, _, _, _, _), number_of_clauses(C5)),
-    (   predicate_property(r_action(_, _, _, _), number_of_clauses(C4)) -> true ; C4 = 0 ),
-    C is C4 + C5.
-clause_count(0).
-
-ensure_index :-
-    once(clause_count(C)),
-    (   index_size(C) -> true ; reindex ).
-
-index_clause(Id, S1, A, S2, Body0) :-
-    % clause/2 returns krk:Body for every clause once some r_action clause has another body
-    % module (an extra r-action file written as krk:Head :- krk:Goal); index the plain goals.
-    (   nonvar(Body0), Body0 = krk:Body -> true ; Body = Body0 ),
-    (   A = move(P, _, _), atom(P),
-        conj_list(Body, Goals),
-        split_goals(Goals, S1, S2, A, Pre, Post),
-        findall(F, feature(krk, F), Fs), length(Fs, NF), length(Pre, NF),
-        findall(F, post_feature(krk, F), PFs), length(PFs, NP), length(Post, NP),
-        ground(Pre-Post)
-    ->  msort(Pre, RS),
-        post_key(PFs, Post, Key),
-        term_hash(k(RS, P, Key), H),
-        assertz(r_sig(H, RS, P, Key, Id))
-    ;   assertz(generic_r_action(Id))
-    ).
-
-conj_list((A, B), [A|Bs]) :- !, conj_list(B, Bs).
-conj_list(A, [A]).
-
-% Pre: F(S1, V) goals before transition/4; Post: F(S1, S2, V) goals after it.
-split_goals([G|Gs], S1, S2, A, [Atom|Pre], Post) :-
-    G =.. [F, S, V], S == S1, feature(krk, F), !,
-    Atom =.. [F, V],
-    split_goals(Gs, S1, S2, A, Pre, Post).
-split_goals([transition(krk, S, A1, T)|Gs], S1, S2, A, [], Post) :-
-    S == S1, T == S2, A1 == A,
-    maplist(post_goal_atom(S1, S2), Gs, Post).
-
-post_goal_atom(S1, S2, G, F-V) :-
-    G =.. [F, X, Y, V], X == S1, Y == S2, post_feature(krk, F).
-
-post_key(PFs, Post, Key) :-
-    maplist(post_value(Post), PFs, Key).
-
-post_value(Post, F, V) :- memberchk(F-V, Post).
-
-%!  fast_rstate_and_actions(+State, -RState, -Applicable) is det.
-%   Same answer as relrl:rstate_and_actions(krk, krk, State, RState, Applicable), computed
-%   from the signature index (see reindex/0) and, for an r-action declared
-%   key_r_action(Id, Test), from call(Test, Key) on the same per-move keys (Test must hold
-%   of exactly the moves the r-action's clause allows).
-fast_rstate_and_actions(S, RS, App) :-
-    ensure_index,
-    findall(F, feature(krk, F), Fs),
-    maplist(feature_atom(S), Fs, Atoms),
-    msort(Atoms, RS),
-    findall(M-Key,
-            ( transition(krk, S, M, S2), post_key_fast(S, S2, Key) ),
-            Keyed),
-    findall(Id-M, fast_solution(S, RS, Keyed, Id, M), Pairs0),
-    sort(Pairs0, Pairs),
-    group_pairs_by_key(Pairs, App).
-
-feature_atom(S, F, Atom) :- call(F, S, V), !, Atom =.. [F, V].
-
-fast_solution(_, RS, Keyed, Id, M) :-
-    member(M-Key, Keyed),
-    M = move(P, _, _),
-    term_hash(k(RS, P, Key), H),
-    r_sig(H, RS1, P, Key, Id),
-    RS1 == RS.
-fast_solution(_, _, Keyed, Id, M) :-
-    key_sig(Id, Test),
-    member(M-Key, Keyed),
-    call(Test, Key).
-fast_solution(S, _, _, Id, M) :-
-    generic_r_action(Id),
-    (   clause(r_action(Id, krk, _, _, _), _)
-    ->  r_action(Id, krk, S, M, _)
-    ;   r_action(Id, krk, S, M)
-    ),
-    ground(M).
-
-%!  post_key_fast(+S1, +S2, -Values) is det.
-%   The values of every post_feature/2 in declaration order, computing the black king's
-%   replies once (the test suite checks it against the separate predicates).
-post_key_fast(S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB, Behind]) :-
+%!  post_signature(+Kind, +S1, +S2, -Values) is det.
+%   The values of every post_feature/2 in declaration order (relrl's optional hook),
+%   computing the black king's replies once for outcome/3 and bk_mobility/3 instead of once
+%   each (the test suite checks it against the separate predicates).
+post_signature(krk, S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB, Behind]) :-
     bk_moves(S2, Ms), length(Ms, NM),
     (   in_check(S2)
     ->  ( NM =:= 0 -> Out = mate ; hanging(S2) -> Out = hanging ; Out = check )
@@ -579,64 +463,19 @@ post_key_fast(S1, S2, [Out, BoxC, KC, BoxA, Mob, Opp, Div, L, Prot, Edge, WkB, B
     wk_box(S2, WkB),
     wk_behind(S2, Behind).
 
-%!  fast_rstate_and_codes(+State, -RState, -Applicable) is det.
-%   As fast_rstate_and_actions/3 with every move written as one integer
-%   Piece*65536 + (From file*16 + rank)*256 + To file*16 + rank (Piece 0 king, 1 rook),
-%   which crosses the bridge much faster than move/3 terms.
-fast_rstate_and_codes(S, RS, Codes) :-
-    fast_rstate_and_actions(S, RS, App),
-    maplist(id_codes, App, Codes).
+%!  safe_signature(+Values) is semidet.
+%   The post signature of a safe move (the outcome comes first): fallback.pl's
+%   signature_test(krk, 900002, safe_signature) lets relrl answer "every safe move" from the
+%   signatures it computes anyway instead of calling that r-action's clause.
+safe_signature([Out|_]) :- safe_outcome(Out).
 
-id_codes(Id-Ms, Id-Cs) :- maplist(move_code, Ms, Cs).
-
-move_code(move(P, sq(F1, R1), sq(F2, R2)), C) :-
-    ( P == king -> PC = 0 ; PC = 1 ),
-    C is PC * 65536 + (F1 * 16 + R1) * 256 + F2 * 16 + R2.
-
-%!  induce_new(+State, +Move, -Id, -Text) is det.
-%   Behavioural cloning of a frame already known to be uncovered (the caller checked with
-%   fast_rstate_and_actions/3): assert the new r-action and return its clause text.
-induce_new(S, A, Id, Text) :-
-    relrl:new_clause(krk, krk, S, A, Id, Clause),
-    assertz(Clause),
-    relrl:clause_text(krk, Clause, Text),
-    index_r_action(Id).
-
-%!  index_r_action(+Id) is det.
-%   Add the clause of r-action Id (just asserted) to the signature index.
-index_r_action(Id) :-
-    (   clause(r_action(Id, krk, S1, A, S2), Body)
-    ->  index_clause(Id, S1, A, S2, Body)
-    ;   clause(r_action(Id, krk, _, _), _)
-    ->  assertz(generic_r_action(Id))
-    ;   true
-    ),
-    retractall(index_size(_)),
-    once(clause_count(C)),
-    assertz(index_size(C)).
-
-%!  r_action_post(?Id, ?Feature, ?Value) is nondet.
-%   r-action Id's postcondition requires Feature to have Value after the move (for the
-%   induced r-actions of the signature index; r-actions without that shape have no row).
-r_action_post(Id, F, V) :-
-    ensure_index,
-    findall(PF, post_feature(krk, PF), PFs),
-    r_sig(_, _, _, Key, Id),
-    nth1(I, PFs, F),
-    nth1(I, Key, V).
-
-%!  r_action_piece(?Id, ?Piece) is nondet.
-%   The piece (king or rook) that induced r-action Id moves.
-r_action_piece(Id, P) :-
-    ensure_index,
-    r_sig(_, _, P, _, Id).
-
-post_val(S1, S2, F, V) :- call(F, S1, S2, V), !.
-
-%!  move_signature(+State, +Move, -Post) is det.
-%   The postcondition values of Move in State, in post_feature/2 order (for inspection).
+%!  move_signature(+State, +Move, -Post) is semidet.
+%   The postcondition values of Move in State as Name(Value) atoms, in post_feature/2 order
+%   (for inspection).
 move_signature(S, M, Post) :-
     transition(krk, S, M, S2), !,
+    post_signature(krk, S, S2, Vs),
     findall(F, post_feature(krk, F), PFs),
-    maplist(post_val(S, S2), PFs, Vs),
-    maplist([F, V, A]>>(A =.. [F, V]), PFs, Vs, Post).
+    maplist(feature_atom, PFs, Vs, Post).
+
+feature_atom(F, V, Atom) :- Atom =.. [F, V].

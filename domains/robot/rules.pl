@@ -2,7 +2,7 @@
 
 /** <module> Mobile robot: relations over natural landmarks for navigating and following
 
-The state term is built in Python (pyrelrl.robot.relational.state_term) from one laser scan,
+The state term is built in Python (pyrelrl.robot.state.state_term) from one laser scan,
 the rear sonars, the extracted landmarks and the task:
 
     robot(Place, Goal, Route, Leader, Free, Doors, Walls, Corners, Obstacles)
@@ -297,7 +297,7 @@ leader_gap(robot(_, _, _, Leader, _, _, _, _, _), V) :-
 % teacher is asked in r-states where none applies (for example when the lane ahead is
 % blocked, which the experts never let happen). A hand-written r-action that applied when
 % blocked hid those r-states from the teacher and made the robot rock back and forth.
-% The teacher (pyrelrl.robot.relational.route_action) turns in place when free_ahead is
+% The teacher (pyrelrl.robot.route.route_action) turns in place when free_ahead is
 % blocked, towards the route point outside the front sector, else away from the nearer
 % side: answering go_forward there (pure pursuit alone) taught the policy to push into
 % the wall end beside a door, the failures on map2 and map3 of issue 5.

@@ -1,4 +1,5 @@
-"""Flight domain, Python side: JSBSim wrapper, missions, features, expert pilots and traces."""
+"""Flight domain, Python side: JSBSim wrapper, missions, features, expert pilots and traces,
+and the registry entry (:mod:`pyrelrl.flight.spec`) that runs it on the one pipeline."""
 
 import os
 

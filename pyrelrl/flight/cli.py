@@ -8,17 +8,23 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from pyrelrl.core_cli import add_set_option
 from pyrelrl.errors import ConfigError, PyrelrlError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
-from pyrelrl.flight.relational import RULE_SETS
+from pyrelrl.flight.sim import MAX_TURBULENCE
+from pyrelrl.flight.terms import RULE_SETS
+
+if TYPE_CHECKING:
+    from pyrelrl.learn import Policy, RunConfig
 
 WORKERS_HELP = "fly the trials in N processes (same numbers as serial; default 1)"
+POLICY_HELP = "policy folder (default: the shipped exp1_compact)"
 
 
 def _mission(ref: str | None, default: str) -> Mission:
@@ -29,25 +35,25 @@ def _mission(ref: str | None, default: str) -> Mission:
     return builtin_mission(ref)
 
 
-def _turbulence(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        msg = f"turbulence must be an integer 0..10, not {text!r}"
-        raise argparse.ArgumentTypeError(msg) from None
-    if not 0 <= v <= 10:
-        raise argparse.ArgumentTypeError(f"turbulence must be in 0..10, not {v}")
-    return v
+def _int_in(low: int, high: int | None = None) -> Callable[[str], int]:
+    """An argparse type: an integer in low..high (no upper bound without ``high``)."""
+    wanted = f"an integer in {low}..{high}" if high is not None else f"an integer >= {low}"
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {wanted}, not {text!r}") from None
+        if v < low or (high is not None and v > high):
+            raise argparse.ArgumentTypeError(f"expected {wanted}, not {v}")
+        return v
+
+    return parse
 
 
-def _positive(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, not {text!r}") from None
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, not {v}")
-    return v
+_turbulence = _int_in(0, MAX_TURBULENCE)
+_positive = _int_in(1)
+_count = _int_in(0)
 
 
 def _write_json(path: str | None, data: Any) -> None:
@@ -87,53 +93,72 @@ def cmd_record(args: argparse.Namespace) -> int:
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from pyrelrl.flight.experiment import load_experiment, run_experiment
+    """The one pipeline on a flight configuration; the flags are overrides of its keys."""
+    from pyrelrl import registry
+    from pyrelrl.flight.sections import check, mission_of
+    from pyrelrl.learn.config import load_config, parse_override
+    from pyrelrl.learn.pipeline import run
 
-    exp = load_experiment(args.config)
+    spec = registry.get("flight")
+    path = args.config or spec.default_config()
+    if path is None:
+        raise ConfigError("no --config and no domains/flight/train.toml")
+    overrides = [parse_override(o) for o in args.overrides]
+    if args.episodes is not None:
+        overrides.append((("training", "episodes"), args.episodes))
+    if args.seed is not None:
+        overrides.append((("seed",), args.seed))
     if args.mission:
-        exp = _with_mission(exp, args.mission)
-    meta = run_experiment(
-        exp, args.out, episodes=args.episodes, resume=args.resume, progress=not args.quiet
-    )
-    s = meta["setup"]
+        mission = Path(args.mission).resolve()
+        if not mission.is_file():
+            raise ConfigError("mission file not found", mission)
+        overrides.append((("environment", "mission"), str(mission)))
+    config = load_config(path, lambda name: registry.get(name).schema(), overrides)
+    if config.domain != spec.name:
+        raise ConfigError(f"the configuration is for domain {config.domain!r}, not flight", path)
+    check(config)
+    mission_of(config)  # a missing mission is refused before the run folder is touched
+    summary = run(spec, config, args.out, resume=args.resume, progress=not args.quiet)
+    assert summary.policy is not None
+    with summary.policy as policy:
+        final = {k: len(policy.domain.r_action_ids(k)) for k in policy.kinds}
+    prep, t = summary.prepare, summary.training
     print(
-        f"{exp.name}: r-actions {meta['r_actions_final']} (BC {s.get('bc', '-')}, "
-        f"exploration {s.get('exploration', {}).get('induced', '-')}); "
-        f"{meta['flights']} flights; {meta['training']['steps_per_second']} steps/s; "
-        f"policy in {args.out}"
+        f"{config.name}: r-actions {final} (cloned {prep.get('cloning', {}).get('induced', '-')}"
+        f", exploration {prep.get('exploration', {}).get('induced', '-')}, by the teacher "
+        f"during training {t['induced_by_teacher']}); {t['episodes']} flights; "
+        f"{t['steps_per_second']} steps/s; policy in {args.out}"
     )
     return 0
 
 
-def _with_mission(exp: Any, ref: str) -> Any:
-    from dataclasses import replace
+def _policy(ref: str | None) -> tuple[Policy, RunConfig]:
+    """A policy folder (default: the shipped one) and its configuration."""
+    from pyrelrl import registry
+    from pyrelrl.flight.evaluation import open_policy
 
-    path = Path(ref).resolve()
-    if not path.is_file():
-        raise ConfigError("mission file not found", path)
-    return replace(exp, mission=str(path))
-
-
-def _policy(ref: str | None) -> Any:
-    from pyrelrl.flight.evaluate import load_policy, shipped_policy_dir
-
-    return load_policy(ref if ref else shipped_policy_dir())
+    folder = Path(ref) if ref else registry.get("flight").default_policy()
+    if folder is None:
+        raise ConfigError("no --policy and no shipped flight policy")
+    return open_policy(folder)
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from pyrelrl.flight.evaluate import evaluate
+    from pyrelrl.flight.evaluation import evaluate
 
-    policy = _policy(args.policy)
+    policy, config = _policy(args.policy)
     mission = _mission(args.mission, "eight_goals")
-    result = evaluate(
-        policy,
-        mission,
-        turbulence=args.turbulence,
-        trials=args.trials,
-        seed=args.seed,
-        progress=not args.quiet,
-        workers=args.workers,
-    )
+    with policy:
+        result = evaluate(
+            policy,
+            config,
+            mission,
+            turbulence=args.turbulence,
+            trials=args.trials,
+            seed=args.seed,
+            progress=not args.quiet,
+            workers=args.workers,
+        )
     _write_json(args.json, result)
     print(
         f"{mission.name} turbulence {args.turbulence}: {result['pct_within_100ft']}% within "
@@ -145,18 +170,20 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 
 def cmd_tables(args: argparse.Namespace) -> int:
-    from pyrelrl.flight.evaluate import format_tables, tables
+    from pyrelrl.flight.tables import format_tables, tables
 
-    policy = _policy(args.policy)
+    policy, config = _policy(args.policy)
     missions = (_mission(args.mission, "eight_goals"), _mission(args.new_mission, "four_goals"))
-    result = tables(
-        policy,
-        missions,
-        trials=args.trials,
-        seed=args.seed,
-        progress=not args.quiet,
-        workers=args.workers,
-    )
+    with policy:
+        result = tables(
+            policy,
+            config,
+            missions,
+            trials=args.trials,
+            seed=args.seed,
+            progress=not args.quiet,
+            workers=args.workers,
+        )
     text = format_tables(result)
     print(text)
     if args.json:
@@ -167,13 +194,20 @@ def cmd_tables(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from pyrelrl.flight.evaluate import plot_flights
+    from pyrelrl.flight.plots import plot_flights
 
-    policy = _policy(args.policy)
+    policy, config = _policy(args.policy)
     mission = _mission(args.mission, "eight_goals")
-    info = plot_flights(
-        policy, mission, args.out, turbulence=args.turbulence, seed=args.seed, pilot=args.pilot
-    )
+    with policy:
+        info = plot_flights(
+            policy,
+            config,
+            mission,
+            args.out,
+            turbulence=args.turbulence,
+            seed=args.seed,
+            pilot=args.pilot,
+        )
     print(f"wrote {info['png']}")
     return 0
 
@@ -193,17 +227,19 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 def cmd_teach(args: argparse.Namespace) -> int:
     """Exploration mode with a person at the terminal as the teacher."""
-    from pyrelrl.flight.relational import FlightEnv, InteractiveTeacher, rule_set, rules_path
+    from pyrelrl.flight.env import FlightEnv
+    from pyrelrl.flight.teachers import InteractiveTeacher
+    from pyrelrl.flight.terms import rule_set, rules_path
     from pyrelrl.learn import Domain, explore
 
     mission = _mission(args.mission, "eight_goals")
     kinds = rule_set(args.rules)
-    domain = Domain(rules_path(), learned=args.learned)
     env = FlightEnv(mission, kinds, turbulence=args.turbulence)
     teacher = InteractiveTeacher(env, always=args.always)
-    report = explore(
-        env, domain, teacher, seed=args.seed, patience=args.patience, max_episodes=args.flights
-    )
+    with Domain(rules_path(), learned=args.learned) as domain:
+        report = explore(
+            env, domain, teacher, seed=args.seed, patience=args.patience, max_episodes=args.flights
+        )
     print(f"induced {report.induced} in {report.episodes} flights; clauses in {args.learned}")
     return 0
 
@@ -228,17 +264,25 @@ def register(subparsers: Any) -> None:
     r.add_argument("--out", required=True, metavar="FILE.jsonl")
     r.set_defaults(func=cmd_record)
 
-    t = sub.add_parser("train", help="run an experiment config (BC, exploration, rQ-learning)")
-    flying(t)
-    t.add_argument("--config", required=True, metavar="FILE")
-    t.add_argument("--out", required=True, metavar="DIR")
-    t.add_argument("--episodes", type=int, default=None, help="override the config's episodes")
+    t = sub.add_parser(
+        "train",
+        help="train from a configuration (cloning, exploration, seeding, RL, export)",
+        description="The one pipeline (pyrelrl train) on a flight configuration; --episodes, "
+        "--mission and --seed override training.episodes, environment.mission and seed.",
+    )
+    t.add_argument("--config", type=Path, metavar="FILE", help="default: domains/flight/train.toml")
+    t.add_argument("--out", required=True, metavar="DIR", help="run folder")
+    t.add_argument("--episodes", type=_count, default=None, help="override training.episodes")
+    t.add_argument("--mission", metavar="FILE", help="override environment.mission")
+    t.add_argument("--seed", type=int, default=None, help="override the run's seed")
+    add_set_option(t)
     t.add_argument("--resume", action="store_true", help="continue from the last checkpoint")
+    t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(func=cmd_train)
 
     e = sub.add_parser("eval", help="fly a policy N times and write JSON")
     flying(e)
-    e.add_argument("--policy", metavar="DIR", help="policy folder (default: shipped exp1)")
+    e.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     e.add_argument("--turbulence", type=_turbulence, default=10)
     e.add_argument("--trials", type=_positive, default=100)
     e.add_argument("--json", metavar="OUT", help="write the JSON here (default: stdout)")
@@ -248,7 +292,7 @@ def register(subparsers: Any) -> None:
     tb = sub.add_parser("tables", help="the chapter's Tables 1 and 2 beside ours")
     flying(tb)
     tb.add_argument("--new-mission", metavar="FILE", help="Table 2 mission (default four_goals)")
-    tb.add_argument("--policy", metavar="DIR")
+    tb.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     tb.add_argument("--trials", type=_positive, default=100)
     tb.add_argument("--json", metavar="OUT")
     tb.add_argument("--text", metavar="OUT")
@@ -257,7 +301,7 @@ def register(subparsers: Any) -> None:
 
     pl = sub.add_parser("plot", help="expert trace vs learned policy (Figures 3 and 6)")
     flying(pl)
-    pl.add_argument("--policy", metavar="DIR")
+    pl.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     pl.add_argument("--turbulence", type=_turbulence, default=10)
     pl.add_argument("--pilot", default="pid", choices=PILOT_NAMES)
     pl.add_argument("--out", required=True, metavar="PNG")

@@ -1,7 +1,7 @@
 """Experiments side by side: the chapter's Figures 4 (aileron) and 5 (elevation).
 
 Each run folder written by ``pyrelrl flight train`` holds ``curves.json`` (per block of
-flights) and ``policy.json`` (experiment name, r-action counts). Blocks can differ in size
+flights) and ``policy.json`` (the run's name, its final r-action counts). Blocks can differ in size
 between runs, so the figures plot the *share* of a block's flights that passed every goal
 within 100 ft on that controller's axis (the chapter plots counts per 500 flights).
 """
@@ -44,10 +44,10 @@ def load_run(folder: str | Path) -> dict[str, Any]:
         )
     return {
         "folder": str(folder),
-        "experiment": meta.get("experiment", folder.name),
+        "experiment": meta.get("name", folder.name),
         "description": meta.get("description", ""),
         "flights": curves.get("flights", 0),
-        "r_actions": meta.get("r_actions_final", {}),
+        "r_actions": meta.get("r_actions", {}),
         "seconds": meta.get("training", {}).get("seconds"),
         "blocks": blocks,
     }
@@ -112,7 +112,7 @@ def compare(folders: list[str | Path], out: str | Path) -> dict[str, Any]:
     runs = [load_run(f) for f in folders]
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    result = {"runs": runs}
+    result: dict[str, Any] = {"runs": runs}
     atomic_write_text(out.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
     atomic_write_text(out.with_suffix(".md"), summary_table(runs) + "\n")
     result["png"] = (

@@ -16,10 +16,11 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from pyrelrl.engine.terms import show
-from pyrelrl.krk.learning import LOSS, eval_positions, r_action_wastes
-from pyrelrl.krk.relational import KIND, KRKDomain, position_term
+from pyrelrl.krk.evaluation import eval_positions
+from pyrelrl.krk.judgement import LOSS, r_action_wastes
+from pyrelrl.krk.relational import KIND, position_term
 from pyrelrl.krk.tablebase import Tablebase
-from pyrelrl.learn import QTable
+from pyrelrl.learn import Policy
 from pyrelrl.learn.loop import offered
 from pyrelrl.progress import Progress
 
@@ -39,8 +40,7 @@ class BoardLoss:
 
 
 def board_losses(
-    domain: KRKDomain,
-    q: QTable,
+    policy: Policy,
     tb: Tablebase,
     positions: int,
     seed: int,
@@ -50,10 +50,12 @@ def board_losses(
     """For ``positions`` sampled won positions of ``tb``'s board (white to move), per
     r-state: how often it occurs, the moves the greedy pick wastes beyond the best offered
     r-action (each r-action judged by the mean waste of its instances, the move among them
-    being chosen uniformly), and which r-actions were picked and best."""
+    being chosen uniformly), and which r-actions were picked (by the policy's greedy rule)
+    and best."""
     out: dict[Any, BoardLoss] = {}
     starts = eval_positions(tb, positions, seed)
     bar = Progress(len(starts), f"aliasing {tb.n}x{tb.n}", enabled=progress)
+    domain = policy.domain
     last = domain.last_resorts()
     for pos, _ in starts:
         rs, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
@@ -63,8 +65,7 @@ def board_losses(
             continue
         value = r_action_wastes(tb, pos, app, LOSS)
         ids = sorted(app)
-        # The lowest id among equal Q-values (the agent breaks such ties at random).
-        pick = max(ids, key=lambda i: q[rs, i])
+        pick = policy.choose(KIND, rs, ids)
         best = min(ids, key=lambda i: value[i])
         row = out.setdefault(rs, BoardLoss())
         row.positions += 1

@@ -1,15 +1,23 @@
-"""``pyrelrl krk ...``: tablebase, traces, train and eval sub-commands."""
+"""``pyrelrl krk ...``: tablebase, traces, train, eval, aliasing and waste sub-commands.
+
+``krk train`` is ``pyrelrl train krk`` with KRK's older flags, each only overriding a key of
+the TOML configuration; ``krk eval`` plays KRK's figures (``--positions all``, other board
+sizes) on any policy folder.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
-from pyrelrl.errors import InputError
+from pyrelrl.core_cli import add_set_option
+from pyrelrl.errors import ConfigError, InputError
 from pyrelrl.fileio import atomic_write_text
+from pyrelrl.krk.relational import KIND
+from pyrelrl.learn import Policy, RunConfig, Schema
+from pyrelrl.learn.config import CONFIG_FILE, load_config, parse_override
 from pyrelrl.paths import domain_dir
 
 
@@ -43,41 +51,47 @@ def register(subparsers: Any) -> None:
     p.add_argument("--out", type=Path, required=True)
     p.set_defaults(func=cmd_traces)
 
-    p = sub.add_parser("train", help="BC + Q seeding + Q(lambda); writes a policy folder")
-    p.add_argument("--size", type=_size, default=8)
+    p = sub.add_parser(
+        "train",
+        help="BC + Q seeding + Q(lambda) through the pipeline; writes a run and policy folder",
+        description="Train from domains/krk/train.toml (the shipped policy's configuration) "
+        "or --config FILE; every other option only overrides a key of that file.",
+    )
+    p.add_argument("--config", type=Path, help="training TOML (default: domains/krk/train.toml)")
     p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--episodes", type=int, default=3000)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--trace-games", type=int, default=2000)
+    p.add_argument("--size", type=_size, help="environment.size")
+    p.add_argument("--episodes", type=int, help="training.episodes")
+    p.add_argument("--seed", type=int, help="seed (also of the generated expert games)")
+    p.add_argument("--trace-games", type=int, help="demonstrations.games")
     p.add_argument(
         "--traces",
         type=Path,
         nargs="*",
         default=[],
-        help="JSONL trace files (instead of generated expert games)",
+        help="JSONL trace files instead of generated expert games (demonstrations.files)",
     )
-    p.add_argument("--algorithm", choices=["qlambda", "q"], default="qlambda")
+    p.add_argument("--algorithm", choices=["qlambda", "q", "sarsa"], help="learning.algorithm")
     p.add_argument(
         "--squeeze-bonus",
         type=float,
-        default=2.0,
-        help="added to the Q seed of r-actions that shrink the black king's box (default 2)",
+        help="added to the seeded Q of r-actions that shrink the black king's box "
+        "(seeding.post_bonus.box_change.shrinks)",
     )
     p.add_argument(
         "--grow-penalty",
         type=float,
-        default=2.0,
-        help="subtracted from the Q seed of r-actions that let the box grow (default 2)",
+        help="subtracted from the seeded Q of r-actions that let the box grow "
+        "(seeding.post_bonus.box_change.grows = minus this)",
     )
     p.add_argument(
         "--allow-revisits",
         action="store_true",
-        help="let white move back into a position of the same game (default: avoided)",
+        help="let white move back into a position of the same game (training.avoid_revisits "
+        "= false)",
     )
-    p.add_argument("--eval-every", type=int, default=0)
-    p.add_argument(
-        "--checkpoint-every", type=int, default=1000, help="episodes between checkpoints"
-    )
+    p.add_argument("--eval-every", type=int, help="training.eval_every")
+    p.add_argument("--checkpoint-every", type=int, help="training.checkpoint_every")
+    add_set_option(p)
     p.add_argument("--resume", action="store_true")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_train)
@@ -176,64 +190,90 @@ def cmd_traces(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_train(args: argparse.Namespace) -> int:
-    """Train a policy and write learned.pl, policy.pl, qtable.json (and train.json)."""
-    from pyrelrl.krk.learning import TrainConfig, train_krk
+def train_overrides(args: argparse.Namespace) -> list[tuple[tuple[str, ...], Any]]:
+    """The configuration keys ``krk train``'s options set (only those given)."""
+    grow = None if args.grow_penalty is None else -args.grow_penalty
+    pairs: list[tuple[tuple[str, ...], Any]] = [
+        (("environment", "size"), args.size),
+        (("training", "episodes"), args.episodes),
+        (("seed",), args.seed),
+        (("demonstrations", "games"), args.trace_games),
+        (("demonstrations", "files"), [str(p.resolve()) for p in args.traces] or None),
+        (("learning", "algorithm"), args.algorithm),
+        (("seeding", "post_bonus", "box_change", "shrinks"), args.squeeze_bonus),
+        (("seeding", "post_bonus", "box_change", "grows"), grow),
+        (("training", "avoid_revisits"), False if args.allow_revisits else None),
+        (("training", "eval_every"), args.eval_every),
+        (("training", "checkpoint_every"), args.checkpoint_every),
+    ]
+    return [(k, v) for k, v in pairs if v is not None] + [parse_override(o) for o in args.overrides]
 
-    if args.checkpoint_every < 1:
-        raise InputError(f"--checkpoint-every must be positive, got {args.checkpoint_every}")
-    cfg = TrainConfig(
-        size=args.size,
-        episodes=args.episodes,
-        seed=args.seed,
-        trace_games=args.trace_games,
-        algorithm=args.algorithm,
-        squeeze_bonus=args.squeeze_bonus,
-        grow_penalty=args.grow_penalty,
-        eval_every=args.eval_every,
-        checkpoint_every=args.checkpoint_every,
-        avoid_revisits=not args.allow_revisits,
-        trace_files=[str(p) for p in args.traces],
-    )
-    _, _, rep = train_krk(
-        cfg,
-        args.out,
-        resume=args.resume,
-        progress=not args.quiet,
-        log=None if args.quiet else lambda m: print(m, file=sys.stderr),
-    )
+
+def cmd_train(args: argparse.Namespace) -> int:
+    """Train through the pipeline into ``--out`` (a run folder holding the policy)."""
+    from pyrelrl.krk.spec import SPEC
+    from pyrelrl.learn.pipeline import run
+
+    path = args.config or SPEC.default_config()
+    config = load_config(path, _schema, train_overrides(args))
+    if config.domain != SPEC.name:
+        raise ConfigError(f"the configuration is for domain {config.domain!r}, not krk", path)
+    summary = run(SPEC, config, args.out, resume=args.resume, progress=not args.quiet)
+    assert summary.policy is not None
+    summary.policy.close()
+    prep, t = summary.prepare, summary.training
+    clone = prep.get("cloning", {})
     print(
-        f"trained {rep.episodes} episodes in {rep.train_seconds:.1f}s "
-        f"({rep.clone['induced']} r-actions from {rep.clone['frames']} expert moves); "
-        f"policy in {args.out}"
+        f"trained {t['episodes']} episodes in {t['seconds']:.1f}s "
+        f"({clone.get('induced', {}).get(KIND, 0)} r-actions from {clone.get('frames', 0)} "
+        f"expert moves); policy in {args.out}"
     )
     return 0
 
 
+def _schema(name: str) -> Schema:
+    from pyrelrl import registry
+
+    return registry.get(name).schema()
+
+
+def policy_folder(arg: Path | None) -> Path:
+    """``--policy``, or the shipped policy."""
+    return arg if arg is not None else domain_dir("krk") / "policies" / "default"
+
+
+def policy_config(folder: Path) -> RunConfig:
+    """The configuration a policy folder was trained from (its ``config.toml``)."""
+    path = folder / CONFIG_FILE
+    if not path.is_file():
+        raise ConfigError(f"the policy folder has no {CONFIG_FILE}", folder)
+    return load_config(path, _schema)
+
+
 def cmd_eval(args: argparse.Namespace) -> int:
     """Evaluate a policy folder on one board size and print/write the JSON."""
-    from pyrelrl.krk.learning import evaluate, load_policy
-    from pyrelrl.krk.tablebase import Tablebase
+    from pyrelrl.krk.evaluation import evaluate_on
+    from pyrelrl.krk.spec import tablebase
 
-    folder = args.policy or domain_dir("krk") / "policies" / "default"
+    folder = policy_folder(args.policy)
     positions: str | int = args.positions
     if positions != "all":
         try:
             positions = int(positions)
         except ValueError:
             raise InputError(f"--positions must be 'all' or a number, got {positions!r}") from None
-    domain, q = load_policy(folder)
-    tb = Tablebase.load_or_build(args.size)
-    res = evaluate(
-        domain,
-        q,
-        tb,
-        positions=positions,
-        seed=args.seed,
-        defence=args.defence,
-        progress=not args.quiet,
-        avoid_revisits=not args.allow_revisits,
-    )
+    with Policy.load(folder) as policy:
+        env = policy_config(folder).section("environment")
+        res = evaluate_on(
+            policy,
+            tablebase(args.size),
+            positions=positions,
+            seed=args.seed,
+            defence=args.defence,
+            max_moves=env.max_moves,
+            progress=not args.quiet,
+            avoid_revisits=not args.allow_revisits,
+        )
     data = res.to_json()
     data["policy"] = str(folder)
     text = json.dumps(data, indent=1)
@@ -246,24 +286,16 @@ def cmd_eval(args: argparse.Namespace) -> int:
 def cmd_aliasing(args: argparse.Namespace) -> int:
     """Print (and write) the r-states whose pick wastes most on the target size."""
     from pyrelrl.krk.aliasing import aliasing_report, board_losses
-    from pyrelrl.krk.learning import load_policy
-    from pyrelrl.krk.tablebase import Tablebase
+    from pyrelrl.krk.spec import tablebase
 
     if args.positions < 1 or args.top < 1:
         raise InputError("--positions and --top must be positive")
-    folder = args.policy or domain_dir("krk") / "policies" / "default"
-    domain, q = load_policy(folder)
-    losses = [
-        board_losses(
-            domain,
-            q,
-            Tablebase.load_or_build(n),
-            args.positions,
-            args.seed,
-            progress=not args.quiet,
-        )
-        for n in (args.train_size, args.size)
-    ]
+    folder = policy_folder(args.policy)
+    with Policy.load(folder) as policy:
+        losses = [
+            board_losses(policy, tablebase(n), args.positions, args.seed, progress=not args.quiet)
+            for n in (args.train_size, args.size)
+        ]
     rep = aliasing_report(*losses, top=args.top)
     rep = {"policy": str(folder), "train_size": args.train_size, "size": args.size} | rep
     if args.json is not None:
@@ -287,26 +319,25 @@ def cmd_aliasing(args: argparse.Namespace) -> int:
 
 def cmd_waste(args: argparse.Namespace) -> int:
     """Print (and write) the (r-state, r-action) pairs whose moves waste most in greedy play."""
-    from pyrelrl.krk.learning import GameLog, evaluate, load_policy
+    from pyrelrl.krk.evaluation import GameLog, evaluate_on
     from pyrelrl.krk.onpolicy import waste_report
-    from pyrelrl.krk.tablebase import Tablebase
+    from pyrelrl.krk.spec import tablebase
 
     if args.positions < 1 or args.top < 1 or args.after < 0:
         raise InputError("--positions and --top must be positive and --after not negative")
-    folder = args.policy or domain_dir("krk") / "policies" / "default"
-    domain, q = load_policy(folder)
-    tb = Tablebase.load_or_build(args.size)
+    folder = policy_folder(args.policy)
+    tb = tablebase(args.size)
     logs: list[GameLog] = []
-    res = evaluate(
-        domain,
-        q,
-        tb,
-        positions=args.positions,
-        seed=args.seed,
-        progress=not args.quiet,
-        record=logs,
-    )
-    rep = waste_report(logs, tb, domain, after=args.after, top=args.top)
+    with Policy.load(folder) as policy:
+        res = evaluate_on(
+            policy,
+            tb,
+            positions=args.positions,
+            seed=args.seed,
+            progress=not args.quiet,
+            record=logs,
+        )
+        rep = waste_report(logs, tb, policy.domain, after=args.after, top=args.top)
     rep = {"policy": str(folder), "seed": args.seed, "mate_rate": res.mate_rate} | rep
     if args.json is not None:
         atomic_write_text(args.json, json.dumps(rep, indent=1) + "\n")

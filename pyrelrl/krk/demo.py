@@ -1,18 +1,21 @@
-"""The KRK run of ``make demo``: BC + Q seeding + Q(lambda) on 8x8 with ``krk train``'s
-defaults (the shipped policy's configuration; it was trained with ``--seed 3``, chosen on
-8x8, and the demo keeps seed 0, which was not chosen), then evaluation on 8x8 and on one
-other board size without relearning, printed beside the chapter's targets."""
+"""The KRK part of ``make demo``: the shipped policy's configuration (``domains/krk/train.toml``)
+trained through the pipeline with the demo's seed (the shipped policy used seed 3, chosen on
+8x8; the demo keeps its own, which was not chosen), then evaluated on 8x8 and on one other
+board size without relearning, printed beside the chapter's targets."""
 
 from __future__ import annotations
 
 import json
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from pyrelrl.fileio import atomic_write_text
-from pyrelrl.krk.learning import TrainConfig, evaluate, train_krk
-from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.krk.evaluation import evaluate_on
+from pyrelrl.krk.spec import SPEC, tablebase
+from pyrelrl.learn.config import load_config
+from pyrelrl.learn.pipeline import run
 
 TARGETS = {
     "mate_rate": "100% (8x8, 50 moves, optimal defence)",
@@ -25,40 +28,33 @@ def run_demo(
     out_dir: str | Path,
     seed: int = 0,
     *,
-    episodes: int = TrainConfig.episodes,
-    trace_games: int = TrainConfig.trace_games,
+    overrides: Sequence[tuple[tuple[str, ...], Any]] = (),
     positions: int = 300,
     transfer_size: int = 10,
     progress: bool = True,
 ) -> dict[str, Any]:
-    """Train on 8x8, evaluate on 8x8 and ``transfer_size``; print and return a table.
-
-    Writes the policy and ``demo.json`` into ``out_dir``. Same seed, same numbers.
-    """
+    """Train on 8x8 into ``out_dir``, evaluate on 8x8 and ``transfer_size``; print and
+    return a table (also written to ``out_dir/demo.json``). Same seed, same numbers."""
     t0 = time.perf_counter()
     out = Path(out_dir)
-    cfg = TrainConfig(
-        size=8,
-        episodes=episodes,
-        seed=seed,
-        trace_games=trace_games,
-        eval_every=0,
-        checkpoint_every=max(episodes, 1),
-    )
-    tb8 = Tablebase.load_or_build(8)
-    domain, q, rep = train_krk(cfg, out, progress=progress, tb=tb8)
-    rows = []
-    for n in (8, transfer_size):
-        tb = tb8 if n == 8 else Tablebase.load_or_build(n)
-        r = evaluate(domain, q, tb, positions=positions, seed=seed + 11)
-        rows.append(r.to_json())
+    path = SPEC.default_config()
+    assert path is not None
+    config = load_config(path, lambda _n: SPEC.schema(), [(("seed",), seed), *overrides])
+    summary = run(SPEC, config, out, progress=progress)
+    assert summary.policy is not None
+    with summary.policy as policy:
+        rows = [
+            evaluate_on(policy, tablebase(n), positions=positions, seed=seed + 11).to_json()
+            for n in (config.section("environment").size, transfer_size)
+        ]
+        r_states = len(policy.tables["krk"].rstates())
     result = {
         "seed": seed,
-        "episodes": episodes,
-        "trace_games": trace_games,
-        "r_actions": rep.clone["induced"],
-        "r_states": len(q.rstates()),
-        "train_seconds": rep.train_seconds,
+        "episodes": config.training.episodes,
+        "trace_games": config.section("demonstrations").games,
+        "r_actions": summary.prepare["cloning"]["induced"]["krk"],
+        "r_states": r_states,
+        "train_seconds": summary.training["seconds"],
         "total_seconds": time.perf_counter() - t0,
         "eval": rows,
         "targets": TARGETS,

@@ -16,10 +16,12 @@ from functools import partial
 from typing import Any
 
 from pyrelrl.engine.terms import show
+from pyrelrl.krk.evaluation import GameLog
 from pyrelrl.krk.game import MATE
-from pyrelrl.krk.learning import FALLBACK_MIN_ID, LOSS, GameLog, move_delta, r_action_wastes
-from pyrelrl.krk.relational import KIND, KRKDomain, leads_back, position_term
+from pyrelrl.krk.judgement import LOSS, move_delta, r_action_wastes
+from pyrelrl.krk.relational import KIND, leads_back, position_term
 from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.learn import Domain
 from pyrelrl.learn.loop import offered
 
 
@@ -44,7 +46,7 @@ class PairRow:
 def waste_report(
     logs: Sequence[GameLog],
     tb: Tablebase,
-    domain: KRKDomain,
+    domain: Domain,
     *,
     after: int = 25,
     top: int = 20,
@@ -58,7 +60,7 @@ def waste_report(
     a small excess, that no r-action of the r-state does better. Rows are sorted by waste.
 
     What was offered is what each game was played with: where it avoided revisits (as
-    ``evaluate`` plays by default) the instances leading back into a position of the same
+    ``krk eval`` plays by default) the instances leading back into a position of the same
     game are left out, and so are r-actions left without one. ``avoid_revisits`` overrides
     each game's own rule, to compare the two."""
     last = domain.last_resorts()
@@ -94,7 +96,11 @@ def waste_report(
                 late += g.weight
     ranked = sorted(rows.values(), key=lambda r: (-r.waste, r.r_action, r.rstate))[:top]
     shown = {r.r_action for r in ranked} | {r.best for r in ranked if r.best is not None}
-    posts = domain.r_action_posts(sorted(shown))
+    fallbacks = domain.fallbacks()
+    posts = {
+        rid: (str(general.args[0]), {f: str(v) for f, v in post.items()})
+        for rid, (general, post) in domain.r_action_posts(KIND, shown).items()
+    }
     return {
         "size": tb.n,
         "games": games,
@@ -107,25 +113,29 @@ def waste_report(
         "late_lost_share_of_rows": sum(r.late_lost_picks for r in ranked) / late if late else 0.0,
         "pairs": len(rows),
         "excess": sum(r.excess for r in rows.values()),
-        "rows": [_row_json(r, posts) for r in ranked],
+        "rows": [_row_json(r, posts, fallbacks) for r in ranked],
     }
 
 
-def _row_json(r: PairRow, posts: dict[int, tuple[str, dict[str, str]]]) -> dict[str, Any]:
+def _row_json(
+    r: PairRow, posts: dict[int, tuple[str, dict[str, str]]], fallbacks: frozenset[int]
+) -> dict[str, Any]:
     d = asdict(r)
     del d["bests"]
     d["best"] = r.best
     d["post"] = posts.get(r.r_action, ("", {}))[1]
-    d["label"] = r_action_label(r.r_action, posts)
-    d["best_label"] = None if r.best is None else r_action_label(r.best, posts)
+    d["label"] = r_action_label(r.r_action, posts, fallbacks)
+    d["best_label"] = None if r.best is None else r_action_label(r.best, posts, fallbacks)
     return d
 
 
-def r_action_label(rid: int, posts: dict[int, tuple[str, dict[str, str]]]) -> str:
+def r_action_label(
+    rid: int, posts: dict[int, tuple[str, dict[str, str]]], fallbacks: frozenset[int]
+) -> str:
     """A short description of an r-action: the piece, and what its postcondition says of the
     move's outcome, the box and the kings' distance (``fallback`` for the fallback's, and
     ``hand-written`` for r-actions of another shape)."""
-    if rid >= FALLBACK_MIN_ID:
+    if rid in fallbacks:
         return f"fallback {rid}"
     if rid not in posts:
         return "hand-written"

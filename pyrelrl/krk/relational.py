@@ -8,27 +8,35 @@ white move the term ``move(Piece, sq(F, R), sq(F, R))``.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from pyrelrl.engine import Prolog, Term, Var, qualified, t, to_key
+from pyrelrl.engine import Prolog, Term
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Board, Move, Position
 from pyrelrl.krk.game import MATE, ONGOING, KRKGame
 from pyrelrl.krk.tablebase import Tablebase
-from pyrelrl.learn import Domain, Induced, RState
+from pyrelrl.learn import Domain
 from pyrelrl.paths import domain_dir
 
 KIND = "krk"
+#: Answers a KRK Domain keeps: games and training revisit the same positions over and over.
+CACHE_SIZE = 200_000
 
 
 def rules_path() -> Path:
     """The shipped ``domains/krk/rules.pl``."""
     return domain_dir("krk") / "rules.pl"
+
+
+def fallback_path() -> Path:
+    """The shipped fallback r-actions ``domains/krk/fallback.pl`` (consulted after cloning:
+    ``[r_actions] extra = ["fallback.pl"]``)."""
+    return domain_dir("krk") / "fallback.pl"
 
 
 def sq_term(sq: tuple[int, int]) -> Term:
@@ -81,139 +89,15 @@ def leads_back(board: Board, pos: Position, action: Any, visited: set[Position])
     return board.apply(pos, term_move(action)) in visited
 
 
-class KRKDomain(Domain):
-    """The krk rules module, with applicability computed by its signature index.
-
-    ``krk:fast_rstate_and_actions/3`` returns exactly what ``relrl:rstate_and_actions/5``
-    returns (tested), evaluating the relations once per legal move rather than once per
-    r-action clause.
-    """
-
-    def __init__(
-        self,
-        rules: str | Path | None = None,
-        *,
-        prolog: Prolog | None = None,
-        learned: str | Path | None = None,
-        cache_size: int = 200_000,
-    ) -> None:
-        self._cache: dict[Any, tuple[RState, dict[int, list[Any]]]] = {}
-        self._codes: dict[int, Term] = {}
-        self._rstates: dict[RState, RState] = {}
-        self.cache_size = cache_size
-        self.calls = 0
-        super().__init__(rules or rules_path(), prolog=prolog, learned=learned)
-        self.reindex()
-
-    def clear_cache(self) -> None:
-        """Forget cached answers (after the r-action set changed)."""
-        self._cache.clear()
-
-    def reindex(self) -> None:
-        """Rebuild the Prolog-side signature index (after clauses were added or removed)."""
-        self._cache.clear()
-        self.prolog.query_once(qualified(self.module, "reindex"))
-
-    def reset_learned(self) -> None:
-        """Retract induced r-actions and rebuild the index."""
-        super().reset_learned()
-        if hasattr(self, "module"):
-            self.reindex()
-
-    def attach_learned(self, path: str | Path, *, load: bool = True) -> None:
-        """As :meth:`Domain.attach_learned`, then reindex."""
-        super().attach_learned(path, load=load)
-        self.reindex()
-
-    def consult_extra(self, path: str | Path) -> None:
-        """As :meth:`Domain.consult_extra`, then reindex."""
-        super().consult_extra(path)
-        self.reindex()
-
-    def induce(self, kind: str, state: Any, action: Any, provenance: str = "") -> Induced:
-        """As :meth:`Domain.induce`, keeping the signature index and cache up to date."""
-        res = super().induce(kind, state, action, provenance)
-        if res.new:
-            self._cache.clear()
-            self.prolog.query_once(qualified(self.module, t("index_r_action", res.id)))
-        return res
-
-    def r_actions_with_post(self, feature: str, value: str) -> frozenset[int]:
-        """Ids of the induced r-actions whose postcondition requires ``feature`` = ``value``."""
-        res = self.prolog.query_once(
-            t(
-                "findall",
-                Var("Id"),
-                qualified(self.module, t("r_action_post", Var("Id"), feature, value)),
-                Var("Ids"),
-            )
-        )
-        assert res is not None
-        return frozenset(int(i) for i in res["Ids"])
-
-    def r_action_posts(self, ids: Iterable[int]) -> dict[int, tuple[str, dict[str, str]]]:
-        """Per induced r-action of ``ids``, the piece it moves and its postcondition (feature
-        -> required value); r-actions without a signature row (hand-written, fallback) are
-        left out."""
-        out: dict[int, tuple[str, dict[str, str]]] = {}
-        for rid in ids:
-            res = self.prolog.query_once(
-                t(
-                    ",",
-                    qualified(self.module, t("r_action_piece", rid, Var("P"))),
-                    t(
-                        "findall",
-                        [Var("F"), Var("V")],
-                        qualified(self.module, t("r_action_post", rid, Var("F"), Var("V"))),
-                        Var("Rows"),
-                    ),
-                )
-            )
-            if res is not None:
-                out[rid] = (str(res["P"]), {str(f): str(v) for f, v in res["Rows"]})
-        return out
-
-    def _move(self, code: int) -> Term:
-        m = self._codes.get(code)
-        if m is None:
-            piece = "rook" if code >> 16 else "king"
-            frm, to = (code >> 8) & 255, code & 255
-            m = Term("move", piece, Term("sq", frm >> 4, frm & 15), Term("sq", to >> 4, to & 15))
-            self._codes[code] = m
-        return m
-
-    def rstate_and_actions(self, kind: str, state: Any) -> tuple[RState, dict[int, list[Any]]]:
-        """r-state and applicable r-actions (fast path and cache for kind krk).
-
-        Relations are pure functions of the state term, so answers are cached per state
-        until the r-action set changes.
-        """
-        if kind != KIND:
-            return super().rstate_and_actions(kind, state)
-        hit = self._cache.get(state)
-        if hit is not None:
-            return hit
-        self.calls += 1
-        res = self.prolog.query_once(
-            qualified(self.module, t("fast_rstate_and_codes", state, Var("R"), Var("A")))
-        )
-        assert res is not None
-        rs = to_key(res["R"])
-        rs = self._rstates.setdefault(rs, rs)
-        move = self._move
-        app = {p.args[0]: [move(c) for c in p.args[1]] for p in res["A"]}
-        if len(self._cache) >= self.cache_size:
-            self._cache.pop(next(iter(self._cache)))
-        self._cache[state] = (rs, app)
-        return rs, app
-
-    def applicable(self, kind: str, state: Any) -> dict[int, list[Any]]:
-        """Applicable r-actions (fast path for kind krk)."""
-        return self.rstate_and_actions(kind, state)[1]
-
-    def generic_rstate_and_actions(self, state: Any) -> tuple[RState, dict[int, list[Any]]]:
-        """The library's own (slow, clause by clause) answer, for tests."""
-        return Domain.rstate_and_actions(self, KIND, state)
+def krk_domain(
+    rules: str | Path | None = None,
+    *,
+    prolog: Prolog | None = None,
+    learned: str | Path | None = None,
+    cache_size: int = CACHE_SIZE,
+) -> Domain:
+    """The krk rules module as a plain :class:`Domain`, caching answers by default."""
+    return Domain(rules or rules_path(), prolog=prolog, learned=learned, cache_size=cache_size)
 
 
 @dataclass(frozen=True)
@@ -228,10 +112,11 @@ class Rewards:
 class KRKEnv:
     """A :class:`~pyrelrl.learn.loop.RevisitingEnv` over :class:`KRKGame`.
 
-    Starts are uniformly drawn won white-to-move positions (or ``starts`` in turn when
-    given); black answers by the tablebase (``optimal``) or at random. Every episode's black
-    replies are driven by a generator seeded from the episode seed. ``revisits`` tells
-    whether a white move leads to a position (black to move) already met in this game.
+    Starts are uniformly drawn won white-to-move positions (or
+    ``reset(options={"start": position})``'s); black answers by the tablebase
+    (``optimal``) or at random. Every episode's black replies are driven by a generator
+    seeded from the episode seed. ``revisits`` tells whether a white move leads to a
+    position (black to move) already met in this game.
     """
 
     kinds = (KIND,)
@@ -243,7 +128,6 @@ class KRKEnv:
         defence: str = "optimal",
         max_moves: int = 50,
         rewards: Rewards | None = None,
-        starts: Sequence[Position] | None = None,
         min_dtm: int = 1,
         max_dtm: int | None = None,
     ) -> None:
@@ -251,20 +135,18 @@ class KRKEnv:
         self.n = tablebase.n
         self.game = KRKGame(self.n, tablebase, defence=defence, max_moves=max_moves)
         self.rewards = rewards or Rewards()
-        self.starts = list(starts) if starts is not None else None
-        self.next_start: Position | None = None
         self.min_dtm = min_dtm
         self.max_dtm = max_dtm
         self._visited: set[Position] = set()  # positions (black to move) of this game
 
-    def reset(self, *, seed: int | None = None) -> tuple[Any, dict[str, Any]]:
-        """Start an episode; returns (state term, info)."""
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Any, dict[str, Any]]:
+        """Start an episode (from ``options["start"]``, a white-to-move :class:`Position`,
+        when given); returns (state term, info)."""
         rng = np.random.default_rng(seed)
         self.game.rng = rng
-        start = self.next_start
-        self.next_start = None
-        if start is None and self.starts is not None:
-            start = self.starts[int(rng.integers(len(self.starts)))]
+        start = (options or {}).get("start")
         if start is None:
             start = self.tb.sample_won_white(rng, self.min_dtm, self.max_dtm)
         pos = self.game.reset(start)

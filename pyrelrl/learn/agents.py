@@ -56,19 +56,23 @@ class RQLearning:
     _s: RState | None = None
     _a: int | None = None
 
-    def start(self, s, ids, rng):
-        self._s, (self._a, _) = s, epsilon_greedy(self.q, s, ids, self._eps(), rng)
-        return self._a
+    def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
+        a, _ = epsilon_greedy(self.q, s, ids, self._eps(), rng)
+        self._s, self._a = s, a
+        return a
 
-    def step(self, r, s2, ids2, done, rng):
-        s, a = self._s, self._a
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None:
+        s, a = _pair(self._s, self._a)
         if self.learning:
             target = r if done or not ids2 else r + self.gamma * self.q.max(s2, ids2)
             self.q[s, a] = self.q[s, a] + self.alpha * (target - self.q[s, a])
         if done or not ids2:
             return None
-        self._s, (self._a, _) = s2, epsilon_greedy(self.q, s2, ids2, self._eps(), rng)
-        return self._a
+        a2, _ = epsilon_greedy(self.q, s2, ids2, self._eps(), rng)
+        self._s, self._a = s2, a2
+        return a2
 
     def _eps(self) -> float:
         return self.epsilon if self.learning else 0.0
@@ -86,12 +90,15 @@ class Sarsa:
     _s: RState | None = None
     _a: int | None = None
 
-    def start(self, s, ids, rng):
-        self._s, (self._a, _) = s, epsilon_greedy(self.q, s, ids, self._eps(), rng)
-        return self._a
+    def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
+        a, _ = epsilon_greedy(self.q, s, ids, self._eps(), rng)
+        self._s, self._a = s, a
+        return a
 
-    def step(self, r, s2, ids2, done, rng):
-        s, a = self._s, self._a
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None:
+        s, a = _pair(self._s, self._a)
         a2 = None
         if not done and ids2:
             a2, _ = epsilon_greedy(self.q, s2, ids2, self._eps(), rng)
@@ -121,14 +128,18 @@ class WatkinsQLambda:
     _a: int | None = None
     _e: dict[tuple[RState, int], float] = field(default_factory=dict)
 
-    def start(self, s, ids, rng):
+    def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
         self._e.clear()
-        self._s, (self._a, _) = s, epsilon_greedy(self.q, s, ids, self._eps(), rng)
-        return self._a
+        a, _ = epsilon_greedy(self.q, s, ids, self._eps(), rng)
+        self._s, self._a = s, a
+        return a
 
-    def step(self, r, s2, ids2, done, rng):
-        s, a = self._s, self._a
-        a2, greedy = (None, False)
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None:
+        s, a = _pair(self._s, self._a)
+        a2: int | None = None
+        greedy = False
         if not done and ids2:
             a2, greedy = epsilon_greedy(self.q, s2, ids2, self._eps(), rng)
         if self.learning:
@@ -150,7 +161,17 @@ class WatkinsQLambda:
         return self.epsilon if self.learning else 0.0
 
 
-ALGORITHMS = {"q": RQLearning, "sarsa": Sarsa, "qlambda": WatkinsQLambda}
+def _pair(s: RState | None, a: int | None) -> tuple[RState, int]:
+    if s is None or a is None:
+        raise RuntimeError("step() before start(): an episode starts with start()")
+    return s, a
+
+
+ALGORITHMS: dict[str, type[RQLearning] | type[Sarsa] | type[WatkinsQLambda]] = {
+    "q": RQLearning,
+    "sarsa": Sarsa,
+    "qlambda": WatkinsQLambda,
+}
 
 
 def make_agent(algorithm: str, q: QTable | None = None, **hyper: float) -> Agent:
@@ -161,4 +182,5 @@ def make_agent(algorithm: str, q: QTable | None = None, **hyper: float) -> Agent
         raise ValueError(
             f"unknown algorithm {algorithm!r}; expected one of {', '.join(ALGORITHMS)}"
         ) from None
-    return cls(q=q or QTable(), **hyper)
+    agent: Agent = cls(q=q or QTable(), **hyper)  # type: ignore[arg-type]
+    return agent

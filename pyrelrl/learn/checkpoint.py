@@ -53,7 +53,8 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     expected = body.pop("sha256")
     if _digest(body) != expected:
         raise CheckpointError("checkpoint fails its checksum (corrupt)", path)
-    return body["payload"]
+    payload: dict[str, Any] = body["payload"]
+    return payload
 
 
 def load_checkpoint(folder: str | Path) -> dict[str, Any] | None:

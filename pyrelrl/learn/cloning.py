@@ -18,6 +18,14 @@ class Frame:
     actions: Mapping[str, Any]
     source: str = ""
     index: int = 0
+    expert: str = ""
+    label: str = ""
+    """Provenance written beside induced clauses (default: "<source> frame <index>")."""
+
+    def provenance(self) -> str:
+        if self.label:
+            return self.label
+        return f"{self.source} frame {self.index}" if self.source else ""
 
 
 @dataclass
@@ -65,7 +73,7 @@ def _clone_frames(
         for kind, action in frame.actions.items():
             if wanted is not None and kind not in wanted:
                 continue
-            where = f"{frame.source} frame {frame.index}" if frame.source else ""
+            where = frame.provenance()
             result = domain.induce(kind, frame.state, action, where)
             counter = report.induced if result.new else report.covered
             counter[kind] = counter.get(kind, 0) + 1

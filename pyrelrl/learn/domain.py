@@ -2,13 +2,15 @@
 
 A domain is a ``rules.pl`` module (see ``prolog/relrl.pl`` for what it declares). Learned
 r-actions are asserted into that module and saved, clause by clause, to a consultable file.
+The Prolog engine is shared by the whole process, so one module has at most one live
+:class:`Domain` at a time.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
-from contextlib import contextmanager, nullcontext
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Sequence
+from contextlib import nullcontext
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +25,9 @@ from pyrelrl.engine import (
     t,
     to_key,
 )
-from pyrelrl.fileio import atomic_write_text
+from pyrelrl.errors import DomainInUseError
+from pyrelrl.learn import open_domains
+from pyrelrl.learn.learned import LearnedFile, entries_of
 
 RState = tuple[Any, ...]
 """An r-state: the sorted tuple of ground ``feature(value)`` terms."""
@@ -48,56 +52,24 @@ class Violation:
     instances: int
 
 
-@dataclass
-class LearnedFile:
-    """The ``.pl`` file that collects induced r-actions, rewritten atomically on every change."""
-
-    path: Path
-    module: str
-    entries: list[str] = field(default_factory=list)
-    _deferred: int = 0
-    _dirty: bool = False
-
-    def header(self) -> str:
-        m = self.module
-        return (
-            f"%  r-actions induced by pyrelrl for domain module {m}.\n"
-            f"%  Consult after the domain's rules.pl; each clause is an ordinary r-action.\n"
-            f":- multifile {m}:r_action/4, {m}:r_action/5.\n"
-            f":- dynamic {m}:r_action/4, {m}:r_action/5.\n\n"
-        )
-
-    def add(self, comment: str, clause_text: str) -> None:
-        self.entries.append(f"% {comment}\n{clause_text}")
-        self.save()
-
-    def save(self) -> None:
-        if self._deferred:
-            self._dirty = True
-            return
-        atomic_write_text(self.path, self.header() + "\n".join(self.entries))
-        self._dirty = False
-
-    @contextmanager
-    def batch(self) -> Iterator[None]:
-        """Write once at the end (also on error or Ctrl-C) instead of after every clause:
-        cloning thousands of frames would otherwise rewrite the file thousands of times."""
-        self._deferred += 1
-        try:
-            yield
-        finally:
-            self._deferred -= 1
-            if not self._deferred and self._dirty:
-                self.save()
-
-
 def _rel(name: str, *args: Any) -> Term:
     """A goal of the ``relrl`` library module."""
     return qualified("relrl", t(name, *args))
 
 
+# What reset_learned erases unless the rules file itself defines it: an extra file's
+# declarations must not outlive its r-actions into the next Domain on the module.
+_RESET = ("r_action/4", "r_action/5", "last_resort/1", "fallback/1", "signature_test/3")
+
+
 class Domain:
-    """One domain module loaded into the (per-process) SWI-Prolog engine."""
+    """One domain module loaded into the (per-process) SWI-Prolog engine.
+
+    Only one Domain per module may be open at a time: :meth:`close` it (or use it as a
+    context manager) before creating another on the same module. With ``cache_size`` > 0,
+    :meth:`rstate_and_actions` keeps that many answers (relations are pure functions of the
+    state) until the r-action set changes through this Domain.
+    """
 
     def __init__(
         self,
@@ -106,16 +78,24 @@ class Domain:
         prolog: Prolog | None = None,
         learned: str | Path | None = None,
         feature_timeout: float = 0.0,
+        cache_size: int = 0,
     ) -> None:
+        self._closed = True
         self.prolog = prolog or get_prolog()
         self.rules = Path(rules).resolve()
+        self.module: str = ""
+        open_domains.refuse_second(rules=self.rules)
         module = self.prolog.consult(self.rules)
         if module is None:
             raise PrologLoadError(
                 "a domain's rules file must be a module (:- module(...))", str(self.rules), 1
             )
-        self.module: str = module
+        open_domains.refuse_second(rules=self.rules, module=module)
+        self.module = module
         self.feature_timeout = feature_timeout
+        self.cache_size = cache_size
+        self.calls = 0  # r-state + applicable evaluations in Prolog (cache misses)
+        self._cache: dict[Any, tuple[RState, dict[int, list[Any]]]] = {}
         self._interned: dict[int, Any] = {}  # relrl's per-process numbering of ground terms
         problems = self.prolog.query_once(_rel("check_domain", module, Var("P")))
         if problems and problems["P"]:
@@ -125,25 +105,78 @@ class Domain:
                 None,
             )
         self.learned: LearnedFile | None = None
+        self.extras: list[Path] = []  # files consulted by consult_extra, in order
         self._last_resorts: frozenset[int] | None = None
-        # The engine is per process: start from the rules file's own r-actions only.
-        self.reset_learned()
-        if learned is not None:
-            self.attach_learned(learned)
+        self._fallbacks: frozenset[int] | None = None
+        open_domains.claim(self)
+        self._closed = False
+        try:
+            # The engine is per process: start from the rules file's own r-actions only.
+            self.reset_learned()
+            if learned is not None:
+                self.attach_learned(learned)
+        except BaseException:
+            self.close()
+            raise
+
+    # -- lifetime -------------------------------------------------------------------------
+    def close(self) -> None:
+        """Release the module, so that another Domain may be created on it. The clauses stay
+        in the engine (the next Domain starts by retracting the learned ones); this one must
+        not change them any more."""
+        if self._closed:
+            return
+        self._closed = True
+        self._cache.clear()
+        open_domains.release(self)
+
+    @property
+    def closed(self) -> bool:
+        """Whether :meth:`close` was called (or construction failed)."""
+        return self._closed
+
+    def __enter__(self) -> Domain:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise DomainInUseError(
+                f"this Domain on module {self.module!r} was closed: create a new one"
+            )
+
+    def clear_cache(self) -> None:
+        """Forget cached answers of :meth:`rstate_and_actions`."""
+        self._cache.clear()
 
     # -- learned clauses ------------------------------------------------------------------
     def attach_learned(self, path: str | Path, *, load: bool = True) -> None:
         """Collect induced r-actions in ``path``; consult it first when it already exists."""
+        self._check_open()
         path = Path(path)
         self.learned = LearnedFile(path, self.module)
         if path.exists() and load:
+            self._changed()
             self.prolog.consult(path)
-            self.learned.entries = _entries_of(path)
+            self.learned.entries = entries_of(path)
+
+    def _changed(self) -> None:
+        """The r-action set (or its declarations) changes: cached answers are stale."""
+        self._cache.clear()
+        self._last_resorts = None
+        self._fallbacks = None
 
     def reset_learned(self) -> None:
-        """Retract every r-action that did not come from the rules file itself."""
-        for arity in (4, 5):
-            head = t("r_action", *[Var(f"A{i}") for i in range(arity)])
+        """Retract every r-action, and every last_resort/1, fallback/1 and signature_test/3
+        declaration, that did not come from the rules file itself."""
+        self._check_open()
+        self._changed()
+        self.extras = []  # their r-actions and declarations go too
+        for indicator in _RESET:
+            name, _, arity = indicator.partition("/")
+            head = t(name, *[Var(f"A{i}") for i in range(int(arity))])
             from_rules = t("clause_property", Var("Ref"), t("file", str(self.rules)))
             self.prolog.query_once(
                 t(
@@ -157,10 +190,26 @@ class Domain:
                 )
             )
 
+    def restore_learned(self, entries: Sequence[str]) -> None:
+        """Make the learned r-actions exactly ``entries`` (a checkpoint's): retract the others,
+        rewrite the learned file, consult it, then consult the extra files again in order."""
+        self._check_open()
+        if self.learned is None:
+            raise ValueError("restore_learned needs a learned file (attach_learned)")
+        extras = list(self.extras)
+        self.reset_learned()
+        self.learned.entries = list(entries)
+        self.learned.save()
+        self.prolog.consult(self.learned.path)
+        for path in extras:
+            self.consult_extra(path)
+
     def consult_extra(self, path: str | Path) -> None:
         """Consult another file of r-actions for this module (e.g. hand-written fallbacks)."""
+        self._check_open()
+        self._changed()
         self.prolog.consult(path)
-        self._last_resorts = None
+        self.extras.append(Path(path).resolve())
 
     def last_resorts(self) -> frozenset[int]:
         """Ids of the r-actions declared ``last_resort(Id)`` in the domain module: offered
@@ -170,6 +219,14 @@ class Domain:
             self._last_resorts = frozenset(int(i) for i in res["Ids"]) if res else frozenset()
         return self._last_resorts
 
+    def fallbacks(self) -> frozenset[int]:
+        """Ids of the r-actions declared ``fallback(Id)`` in the domain module: offered like
+        any other, but never covering an expert's action (cloning still induces there)."""
+        if self._fallbacks is None:
+            res = self.prolog.query_once(_rel("fallbacks", self.module, Var("Ids")))
+            self._fallbacks = frozenset(int(i) for i in res["Ids"]) if res else frozenset()
+        return self._fallbacks
+
     # -- the hot path ---------------------------------------------------------------------
     def rstate(self, kind: str, state: Any) -> RState:
         """The r-state of a ground ``state`` term for ``kind``."""
@@ -177,17 +234,36 @@ class Domain:
             _rel("rstate", self.module, kind, state, Var("R")), timeout=self.feature_timeout
         )
         assert res is not None  # rstate/4 is det or raises
-        return to_key(res["R"])
+        rstate: RState = to_key(res["R"])
+        return rstate
 
     def rstate_and_actions(self, kind: str, state: Any) -> tuple[RState, dict[int, list[Any]]]:
-        """The r-state and every applicable r-action id with its ground instantiations."""
+        """The r-state and every applicable r-action id with its ground instantiations (a
+        cached answer is shared: do not change it)."""
+        key: Any = None
+        if self.cache_size:
+            key = (kind, state)
+            try:
+                hit = self._cache.get(key)
+            except TypeError:  # a state with a list inside: not hashable, never cached
+                hit, key = None, None
+            if hit is not None:
+                return hit
+        self.calls += 1
         r, ids, actions = self.prolog.view(self.module, kind, state, timeout=self.feature_timeout)
         interned = self._interned
         if r not in interned or any(n not in interned for ns in actions for n in ns):
             self._fetch_interned({r, *(n for ns in actions for n in ns)} - interned.keys())
-        return interned[r], {
-            i: [interned[n] for n in ns] for i, ns in zip(ids, actions, strict=True)
-        }
+        answer = (
+            interned[r],
+            {i: [interned[n] for n in ns] for i, ns in zip(ids, actions, strict=True)},
+        )
+        if key is not None:
+            cache = self._cache
+            if len(cache) >= self.cache_size:
+                del cache[next(iter(cache))]
+            cache[key] = answer
+        return answer
 
     def _fetch_interned(self, numbers: set[int]) -> None:
         rows = self.prolog.query_all(
@@ -206,7 +282,8 @@ class Domain:
         return {p.args[0]: list(p.args[1]) for p in res["A"]}
 
     def covering(self, kind: str, state: Any, action: Any) -> int | None:
-        """The smallest r-action id that has ``action`` among its instantiations in ``state``."""
+        """The smallest r-action id, fallbacks left out, that has ``action`` among its
+        instantiations in ``state``."""
         res = self.prolog.query_once(
             _rel("covering_r_action", self.module, kind, state, action, Var("Id"))
         )
@@ -214,7 +291,9 @@ class Domain:
 
     # -- induction ------------------------------------------------------------------------
     def induce(self, kind: str, state: Any, action: Any, provenance: str = "") -> Induced:
-        """Behavioural cloning of one frame: a new r-action unless ``action`` is covered."""
+        """Behavioural cloning of one frame: a new r-action unless ``action`` is covered (by
+        an r-action other than a fallback)."""
+        self._check_open()
         res = self.prolog.query_once(
             _rel("induce_text", self.module, kind, state, action, Var("R"))
         )
@@ -222,6 +301,7 @@ class Domain:
         result: Term = res["R"]
         if result.name == "existing":
             return Induced(int(result.args[0]), False)
+        self._cache.clear()
         rid = int(result.args[0])
         text = str(result.args[1])
         if self.learned is not None:
@@ -242,6 +322,8 @@ class Domain:
 
     def all_r_actions(self, kind: str) -> int:
         """Assert the full cross product of ``kind``'s feature values and actions."""
+        self._check_open()
+        self._cache.clear()
         res = self.prolog.query_once(_rel("all_r_actions", self.module, kind, Var("C")))
         assert res is not None
         clauses = res["C"]
@@ -262,6 +344,37 @@ class Domain:
         )
         assert res is not None
         return [int(i) for i in res["Ids"]]
+
+    def r_actions_with_post(self, kind: str, feature: str, value: Any) -> frozenset[int]:
+        """Ids of the indexed postcondition r-actions of ``kind`` whose postcondition requires
+        post feature ``feature`` to have ``value`` (see ``relrl:r_action_post/5``)."""
+        res = self.prolog.query_once(
+            t(
+                "findall",
+                Var("Id"),
+                _rel("r_action_post", self.module, kind, Var("Id"), feature, value),
+                Var("Ids"),
+            )
+        )
+        assert res is not None
+        return frozenset(int(i) for i in res["Ids"])
+
+    def r_action_posts(
+        self, kind: str, ids: Iterable[int]
+    ) -> dict[int, tuple[Any, dict[str, Any]]]:
+        """Per indexed postcondition r-action of ``ids``: its generalized action and its
+        postcondition (post feature -> required value); r-actions of other shapes
+        (hand-written, fallbacks) are left out."""
+        row = t("r", Var("Id"), Var("G"), Var("Post"))
+        member = t("member", Var("Id"), sorted(set(ids)))
+        post = _rel("r_action_postcondition", self.module, kind, Var("Id"), Var("G"), Var("Post"))
+        res = self.prolog.query_once(t("findall", row, t(",", member, post), Var("Rows")))
+        assert res is not None
+        out: dict[int, tuple[Any, dict[str, Any]]] = {}
+        for r in res["Rows"]:
+            rid, general, post = r.args
+            out.setdefault(int(rid), (general, {str(p.args[0]): p.args[1] for p in post}))
+        return out
 
     def kinds(self) -> list[str]:
         """The kinds (learning problems) the domain declares features for."""
@@ -292,15 +405,3 @@ class Domain:
         )
         assert res is not None
         return str(res["T"])
-
-
-def _entries_of(path: Path) -> list[str]:
-    """Split an existing learned file back into its comment + clause entries."""
-    text = path.read_text(encoding="utf-8")
-    body = text.split("\n\n", 1)[1] if "\n\n" in text else ""
-    entries: list[str] = []
-    for chunk in body.split("\n% "):
-        chunk = chunk.strip("\n")
-        if chunk:
-            entries.append(chunk if chunk.startswith("% ") else "% " + chunk)
-    return entries

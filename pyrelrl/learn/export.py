@@ -1,24 +1,53 @@
-"""Writing a trained policy: Q-table JSON and Prolog facts a user can consult in swipl."""
+"""Writing a policy folder that a plain ``swipl`` and :meth:`Policy.load` both read.
+
+::
+
+    policy.json   the one metadata file: domain, kinds, the files below, the greedy rule,
+                  the configuration's digest, and whatever the run reports
+    config.toml   the configuration it was trained from (when known)
+    learned.pl    the induced r-actions
+    policy.pl     q/3, q_default/2 and best_r_action/2 facts
+    qtable.json   the Q-tables (exact values)
+    load.pl       consults relrl, the rules, learned.pl, the extra rules and policy.pl in
+                  order: ``swipl load.pl`` and then ask ``relrl:best_action/5``
+"""
 
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 from pyrelrl.engine import Term
 from pyrelrl.fileio import atomic_write_text
+from pyrelrl.learn.config import CONFIG_FILE, RunConfig
 from pyrelrl.learn.domain import Domain
+from pyrelrl.learn.policy import (
+    FORMAT,
+    LEARNED_FILE,
+    LOAD_FILE,
+    META_FILE,
+    POLICY_FILE,
+    QTABLE_FILE,
+    load_tables,
+)
 from pyrelrl.learn.qtable import QTable
+from pyrelrl.paths import prolog_dir
 
-POLICY_FILE = "policy.pl"
-QTABLE_FILE = "qtable.json"
-LEARNED_FILE = "learned.pl"
+GREEDY_RULE = (
+    "highest Q among the offered r-actions (last resorts only when nothing else is); a pair "
+    "never learned has its kind's q_default; equal values go to the lowest id; the instance "
+    "is drawn uniformly"
+)
+
+__all__ = ["GREEDY_RULE", "export_policy", "load_tables", "policy_entries"]
 
 
 def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
-    """``q(RState, Id, Value)`` and ``best_r_action(RState, Id)`` terms for every kind."""
-    entries: list[Term] = []
+    """``q_default(Kind, V)``, ``q(RState, Id, Value)`` and ``best_r_action(RState, Id)``
+    terms for every kind (``q/3`` is keyed by r-state, so kinds must not share one)."""
     owner: dict[object, str] = {}
     for kind, q in tables.items():
         for s in q.rstates():
@@ -27,6 +56,7 @@ def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
                     f"kinds {owner[s]} and {kind} share r-state {list(s)}: their "
                     "q/3 facts would be ambiguous; export them to separate folders"
                 )
+    entries = [Term("q_default", k, tables[k].initial) for k in sorted(tables)]
     for kind in sorted(tables):
         q = tables[kind]
         for (s, a), v in sorted(q.values.items(), key=lambda kv: (repr(kv[0][0]), kv[0][1])):
@@ -36,23 +66,71 @@ def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
     return entries
 
 
-def export_policy(domain: Domain, tables: Mapping[str, QTable], folder: str | Path) -> None:
-    """Write ``policy.pl`` and ``qtable.json`` into ``folder`` (each atomically)."""
+def _atom(path: str) -> str:
+    """A file name as a quoted Prolog atom."""
+    return "'" + path.replace("\\", "\\\\").replace("'", "\\'") + "'"
+
+
+def _rel(path: Path, folder: Path) -> str:
+    return os.path.relpath(path.resolve(), folder.resolve())
+
+
+def export_policy(
+    domain: Domain,
+    tables: Mapping[str, QTable],
+    folder: str | Path,
+    *,
+    config: RunConfig | None = None,
+    meta: Mapping[str, Any] | None = None,
+    domain_name: str | None = None,
+) -> Path:
+    """Write the policy folder (see the module docstring; every file atomically)."""
     folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    learned = folder / LEARNED_FILE
+    if domain.learned is not None:
+        if domain.learned.path.resolve() != learned.resolve():
+            atomic_write_text(learned, domain.learned.text())
+        else:
+            domain.learned.save()
+    elif not learned.exists():
+        atomic_write_text(learned, f"%  No r-actions were induced for {domain.module}.\n")
     text = domain.policy_facts_text(policy_entries(tables))
     header = (
-        f"%  Policy learned by pyrelrl for domain module {domain.module}.\n"
-        f"%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and\n"
-        f"%  {LEARNED_FILE}, then ask relrl:best_action(Domain, Kind, State, Id, Moves).\n"
+        f"%  Policy learned by pyrelrl for domain module {domain.module}: q(RState, Id, Q),\n"
+        f"%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).\n"
+        f"%  Consult {LOAD_FILE}, then ask relrl:best_action(Module, Kind, State, Id, Moves).\n"
     )
     atomic_write_text(folder / POLICY_FILE, header + text)
     atomic_write_text(
         folder / QTABLE_FILE,
         json.dumps({k: q.to_json() for k, q in sorted(tables.items())}, indent=1),
     )
-
-
-def load_tables(folder: str | Path) -> dict[str, QTable]:
-    """The Q-tables saved by :func:`export_policy`."""
-    data = json.loads((Path(folder) / QTABLE_FILE).read_text(encoding="utf-8"))
-    return {k: QTable.from_json(v) for k, v in data.items()}
+    extras = [_rel(p, folder) for p in domain.extras]
+    rules = _rel(domain.rules, folder)
+    files = [_rel(prolog_dir() / "relrl.pl", folder), rules, LEARNED_FILE, *extras, POLICY_FILE]
+    atomic_write_text(
+        folder / LOAD_FILE,
+        f"%  Loads this policy into a plain SWI-Prolog:  swipl {LOAD_FILE}\n"
+        f"%  then e.g.  ?- relrl:best_action({domain.module}, Kind, State, Id, Moves).\n"
+        + "".join(f":- ensure_loaded({_atom(f)}).\n" for f in files),
+    )
+    if config is not None:
+        atomic_write_text(folder / CONFIG_FILE, config.to_toml())
+    name = domain_name or (config.domain if config is not None else domain.module)
+    data: dict[str, Any] = {
+        "format": FORMAT,
+        "domain": name,
+        "module": domain.module,
+        "kinds": sorted(tables),
+        "rules": rules,
+        "learned": LEARNED_FILE,
+        "extra_rules": extras,
+        "greedy_rule": GREEDY_RULE,
+        "config_sha256": config.digest() if config is not None else None,
+        "r_actions": {k: len(domain.r_action_ids(k)) for k in sorted(tables)},
+        "q_entries": {k: len(q) for k, q in sorted(tables.items())},
+    }
+    data.update(meta or {})
+    atomic_write_text(folder / META_FILE, json.dumps(data, indent=1, default=str) + "\n")
+    return folder

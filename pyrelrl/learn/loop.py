@@ -23,8 +23,12 @@ class RelationalEnv(Protocol):
 
     kinds: tuple[str, ...]
 
-    def reset(self, *, seed: int | None = None) -> tuple[Any, dict[str, Any]]:
-        """Start an episode; return (state term, info)."""
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Any, dict[str, Any]]:
+        """Start an episode; return (state term, info). ``options`` (Gymnasium's convention)
+        may carry ``{"start": ...}``, a start state of the environment's own choosing, for
+        evaluations from given starts; environments without them need not accept it."""
         ...
 
     def step(
@@ -121,6 +125,7 @@ def run_episode(
     teacher: Teacher | None = None,
     provenance: str = "",
     avoid_revisits: bool = False,
+    options: dict[str, Any] | None = None,
 ) -> EpisodeResult:
     """Play one episode with one agent per kind; learn when the agents' ``learning`` is on.
 
@@ -140,20 +145,22 @@ def run_episode(
         no_action=dict.fromkeys(kinds, 0),
         induced=dict.fromkeys(kinds, 0),
     )
-    state, info = env.reset(seed=seed)
-    chosen: dict[str, int | None] = {}
+    state, info = env.reset(seed=seed) if options is None else env.reset(seed=seed, options=options)
+    chosen: dict[str, int] = {}
     views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
     for k in kinds:
         view = _view(domain, k, state, teacher, out, provenance, 0)
         views[k] = _offer(env, domain, k, view, avoid_revisits)
         s, app = views[k]
-        chosen[k] = agents[k].start(s, sorted(app), rng) if app else None
-    if any(a is None for a in chosen.values()):
+        if app:
+            chosen[k] = agents[k].start(s, sorted(app), rng)
+    if len(chosen) < len(kinds):
         for k in kinds:
-            if chosen[k] is None:
+            if k not in chosen:
                 out.no_action[k] += 1
                 out.reward[k] += no_action_reward
         out.terminated = True
+        out.info = info  # the episode's figures (e.g. success: False) still count
         return out
     while True:
         actions = {k: choose_instance(views[k][1][chosen[k]], rng) for k in kinds}
@@ -187,7 +194,9 @@ def run_episode(
                 # A time limit is not a terminal state: bootstrap, then stop.
                 agents[k].step(r, s2, ids2, False, rng)
             else:
-                chosen[k] = agents[k].step(r, s2, ids2, False, rng)
+                nxt = agents[k].step(r, s2, ids2, False, rng)
+                assert nxt is not None  # the agent chooses while r-actions are on offer
+                chosen[k] = nxt
         if stuck or stop:
             out.terminated = terminated or bool(stuck)
             out.truncated = truncated and not out.terminated

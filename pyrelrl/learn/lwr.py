@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -87,7 +88,7 @@ class LWRDatabase:
         total = w.sum()
         if total < self.min_weight * unit:
             return None
-        mean = (w[:, None] * Y).sum(axis=0) / total
+        mean: np.ndarray = (w[:, None] * Y).sum(axis=0) / total
         if not self.linear or len(xs) <= X.shape[1] + 1:
             return mean
         # Weighted least squares on centred, scaled features; the ridge keeps it well posed
@@ -99,7 +100,8 @@ class LWRDatabase:
         pred = beta[0]
         lo, hi = Y.min(axis=0), Y.max(axis=0)
         # Never extrapolate outside what the experts did in this r-state.
-        return np.clip(pred, lo, hi)
+        clipped: np.ndarray = np.clip(pred, lo, hi)
+        return clipped
 
     def to_json(self) -> list[dict]:
         from pyrelrl.learn.qtable import term_to_json
@@ -115,7 +117,7 @@ class LWRDatabase:
         ]
 
     @classmethod
-    def from_json(cls, data: list[dict], scale: Sequence[float], **kw: float) -> LWRDatabase:
+    def from_json(cls, data: list[dict], scale: Sequence[float], **kw: Any) -> LWRDatabase:
         """Rows of :meth:`to_json`; rows without ``w`` weigh 1 per register."""
         from pyrelrl.learn.qtable import term_from_json
 

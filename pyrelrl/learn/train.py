@@ -1,4 +1,4 @@
-"""Training runs: many episodes, checkpoints every so often, exact resumption.
+"""Training runs: many episodes, schedules, periodic evaluation, checkpoints, exact resume.
 
 Every episode draws its environment seed and its learner RNG from (seed, episode index), so a
 run resumed from a checkpoint at episode n continues exactly as the uninterrupted run would.
@@ -14,11 +14,15 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.learn.agents import Agent
-from pyrelrl.learn.checkpoint import check_resumable, load_checkpoint, save_checkpoint
+from pyrelrl.learn.checkpoint import check_resumable
 from pyrelrl.learn.domain import Domain
 from pyrelrl.learn.loop import EpisodeResult, RelationalEnv, Teacher, run_episode
 from pyrelrl.learn.qtable import QTable
+from pyrelrl.learn.runs import RunFolder
 from pyrelrl.progress import Progress
+
+Schedule = Callable[[int], tuple[float, float]]
+"""episode index -> (alpha, epsilon) for that episode."""
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -31,19 +35,35 @@ def episode_rng(seed: int, episode: int) -> np.random.Generator:
     return np.random.default_rng([seed, episode, 1])
 
 
+def decay(start: float, floor: float, power: float, episodes: int) -> Callable[[int], float]:
+    """``max(floor, start * (1 - episode / episodes) ** power)``; power 0 is constant."""
+
+    def value(episode: int) -> float:
+        frac = episode / max(episodes, 1)
+        return max(floor, start * float((1.0 - frac) ** power))
+
+    return value
+
+
 @dataclass
 class TrainResult:
-    """Per-episode summaries (reward per kind, steps, the env's scalar end-of-episode info)."""
+    """Per-episode rows (reward per kind, steps, the env's scalar end-of-episode info), the
+    periodic evaluations, and what the run carried in its checkpoints (``extra``)."""
 
     history: list[dict[str, Any]] = field(default_factory=list)
+    evaluations: list[dict[str, Any]] = field(default_factory=list)
     resumed_from: int = 0
+    extra: dict[str, Any] = field(default_factory=dict)
 
 
-def summarise(result: EpisodeResult) -> dict[str, Any]:
+def summarise(result: EpisodeResult, episode: int) -> dict[str, Any]:
+    """The metrics row of one episode."""
     row: dict[str, Any] = {
+        "episode": episode,
         "steps": result.steps,
         "reward": {k: round(v, 6) for k, v in result.reward.items()},
         "no_action": sum(result.no_action.values()),
+        "induced": sum(result.induced.values()),
     }
     for k, v in result.info.items():
         if isinstance(v, bool | int | float | str):
@@ -58,32 +78,61 @@ def train(
     *,
     episodes: int,
     seed: int,
-    checkpoint_dir: str | Path | None = None,
+    run: RunFolder | str | Path | None = None,
     checkpoint_every: int = 100,
     resume: bool = False,
     progress: bool = True,
     max_steps: int = 100_000,
     no_action_reward: float = -10.0,
     teacher: Teacher | None = None,
+    avoid_revisits: bool = False,
+    schedules: Mapping[str, Schedule] | None = None,
+    evaluate: Callable[[int], dict[str, Any]] | None = None,
+    eval_every: int = 0,
     metric: Callable[[dict[str, Any]], float] | None = None,
     label: str = "training",
+    stop_at: int | None = None,
+    extra: Mapping[str, Any] | None = None,
 ) -> TrainResult:
     """Train ``agents`` (one per kind) for ``episodes`` episodes.
 
-    With ``checkpoint_dir``, Q-tables, learned clauses and history are saved every
-    ``checkpoint_every`` episodes; with ``resume`` the newest intact checkpoint is loaded first.
-    ``metric`` maps an episode summary to a number shown in the progress bar (e.g. success).
+    With ``run`` (a folder, or a :class:`RunFolder` already begun) every episode appends a row
+    to ``metrics.jsonl`` and Q-tables plus learned clauses are checkpointed every
+    ``checkpoint_every`` episodes; with ``resume`` the newest intact checkpoint is continued.
+    ``schedules[kind](episode)`` gives (alpha, epsilon) before each episode; ``evaluate(n)``
+    (called after every ``eval_every`` episodes, and before the first) returns the greedy
+    policy's figures after n episodes. ``metric`` maps an episode row to a number shown in
+    the progress bar. ``stop_at`` ends the run early after that episode, as an interruption
+    would. ``extra`` is stored in every checkpoint and given back in ``TrainResult.extra``.
     """
-    out = TrainResult()
+    folder = run if isinstance(run, RunFolder) or run is None else RunFolder(run)
+    if folder is not None and not isinstance(run, RunFolder):
+        folder.begin(resume=resume)
+    out = TrainResult(extra=dict(extra or {}))
     start = 0
-    if resume and checkpoint_dir is not None:
-        state = load_checkpoint(checkpoint_dir)
-        if state is not None:
-            check_resumable(state, seed, set(agents), checkpoint_dir)
-            start = _restore(state, domain, agents, out)
+    state = folder.state() if (folder is not None and resume) else None
+    if state is not None:
+        check_resumable(state, seed, set(agents), folder.checkpoints)  # type: ignore[union-attr]
+        start = _restore(state, domain, agents, out)
+        out.history = folder.metrics()  # type: ignore[union-attr]
+        out.evaluations = folder.evaluations()  # type: ignore[union-attr]
+    last = episodes if stop_at is None else min(stop_at, episodes)
+
+    def evaluation(done: int) -> None:
+        if evaluate is not None and eval_every > 0:
+            row = {"after_episodes": done, **evaluate(done)}
+            out.evaluations.append(row)
+            if folder is not None:
+                folder.append_evaluation(row)
+
+    if start == 0 and not out.evaluations:
+        evaluation(0)
     bar = Progress(episodes, label, enabled=progress, start=start)
     recent: list[float] = []
-    for episode in range(start, episodes):
+    for episode in range(start, last):
+        for k, schedule in (schedules or {}).items():
+            agent = agents[k]
+            agent.alpha, agent.epsilon = schedule(episode)  # type: ignore[attr-defined]
         result = run_episode(
             env,
             domain,
@@ -94,35 +143,38 @@ def train(
             no_action_reward=no_action_reward,
             teacher=teacher,
             provenance=f"training episode {episode}",
+            avoid_revisits=avoid_revisits,
         )
-        row = summarise(result)
+        row = summarise(result, episode)
         out.history.append(row)
+        if folder is not None:
+            folder.append_metrics(row)
         if metric is not None:
             recent = (recent + [metric(row)])[-100:]
             bar.update(1, score=float(np.mean(recent)))
         else:
             bar.update(1, steps=result.steps)
         done = episode + 1
-        if checkpoint_dir is not None and (done % checkpoint_every == 0 or done == episodes):
-            save_checkpoint(checkpoint_dir, _snapshot(done, seed, domain, agents, out))
+        if eval_every > 0 and done % eval_every == 0:
+            evaluation(done)
+        if folder is not None and (done % checkpoint_every == 0 or done == last):
+            folder.save(snapshot(done, seed, domain, agents, out.extra))
     bar.close()
     return out
 
 
-def _snapshot(
-    done: int, seed: int, domain: Domain, agents: Mapping[str, Agent], out: TrainResult
+def snapshot(
+    done: int, seed: int, domain: Domain, agents: Mapping[str, Agent], extra: Mapping[str, Any]
 ) -> dict[str, Any]:
-    learned = None
-    if domain.learned is not None:
-        learned = {"path": str(domain.learned.path), "entries": list(domain.learned.entries)}
+    """A checkpoint's payload after ``done`` episodes."""
     return {
         "episode": done,
         "seed": seed,
         "rng": "per-episode: default_rng([seed, episode, 1]); env seed from "
         "SeedSequence([seed, episode, 0])",
         "tables": {k: a.q.to_json() for k, a in agents.items()},
-        "learned": learned,
-        "history": out.history,
+        "learned": list(domain.learned.entries) if domain.learned is not None else None,
+        "extra": dict(extra),
     }
 
 
@@ -134,10 +186,7 @@ def _restore(
     learned = state.get("learned")
     if learned is not None and domain.learned is not None:
         # Clauses induced after the checkpoint are dropped: the resumed run induces them again.
-        domain.reset_learned()
-        domain.learned.entries = list(learned["entries"])
-        domain.learned.save()
-        domain.prolog.consult(domain.learned.path)
-    out.history = list(state["history"])
+        domain.restore_learned(learned)
+    out.extra = dict(state.get("extra", {}))
     out.resumed_from = int(state["episode"])
     return out.resumed_from

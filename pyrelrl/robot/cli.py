@@ -1,20 +1,32 @@
-"""``pyrelrl robot record | train | eval | experiments``."""
+"""``pyrelrl robot record | train | eval | experiments``.
+
+``train`` and ``eval`` read a training TOML (``domains/robot/train.toml``, ``train_follow.toml``
+for ``--task follow``, or a policy folder's ``config.toml``); their flags only override its
+keys, as ``--set section.key=value`` does.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
+from pyrelrl.core_cli import add_set_option
 from pyrelrl.errors import ConfigError
 from pyrelrl.fileio import atomic_write_text
+
+if TYPE_CHECKING:
+    from pyrelrl.learn.config import RunConfig
+
+CONFIGS = {"navigate": "train.toml", "follow": "train_follow.toml"}
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     robot = sub.add_parser("robot", help="mobile robot: navigation and following (pymunk)")
     rsub = robot.add_subparsers(dest="robot_command", required=True, metavar="COMMAND")
 
-    rec = rsub.add_parser("record", help="record traces with the scripted drivers")
+    rec = rsub.add_parser("record", help="record traces with the scripted drivers or by hand")
     rec.add_argument("--map", default="map1", help="map file or shipped name (default map1)")
     rec.add_argument("--task", choices=["navigate", "follow"], required=True)
     rec.add_argument("--n", type=int, default=15, help="number of traces (default 15)")
@@ -33,38 +45,56 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     rec.set_defaults(func=cmd_record)
 
-    tr = rsub.add_parser("train", help="BC + Q seeding + rQ-learning on one map")
-    tr.add_argument("--map", default="map1")
-    tr.add_argument("--task", choices=["navigate", "follow"], required=True)
+    tr = rsub.add_parser(
+        "train",
+        help="BC + Q seeding + rQ-learning + LWR registers, from a training TOML",
+        description="The pipeline of pyrelrl train robot; each flag overrides one key of the "
+        "configuration (default: domains/robot/train.toml, or train_follow.toml with "
+        "--task follow).",
+    )
+    tr.add_argument("--config", type=Path, default=None, help="training TOML")
+    tr.add_argument("--out", type=Path, required=True, help="run folder (the policy at the end)")
+    tr.add_argument("--task", choices=["navigate", "follow"], help="environment.kind's task")
     tr.add_argument(
         "--features",
         choices=["extended", "chapter"],
-        default="extended",
-        help="extended (default: route point, free range ahead) or the chapter's relations",
+        help="extended (route point, free range ahead) or the chapter's relations",
     )
-    tr.add_argument("--out", type=Path, required=True, help="policy folder")
-    tr.add_argument("--traces", type=Path, default=None, help="folder of recorded traces")
-    tr.add_argument("--episodes", type=int, default=200)
-    tr.add_argument("--seed", type=int, default=0)
-    tr.add_argument("--checkpoint-every", type=int, default=50)
+    tr.add_argument("--map", help="environment.map: a shipped name or a map file")
+    tr.add_argument("--traces", type=Path, help="demonstrations.files: a folder of traces")
+    tr.add_argument("--episodes", type=int, help="training.episodes")
+    tr.add_argument("--seed", type=int, help="seed")
+    tr.add_argument("--checkpoint-every", type=int, help="training.checkpoint_every")
     tr.add_argument(
         "--lwr-speed-power",
         type=float,
-        default=1.0,
-        help="weigh LWR registers by their trace's speed to this power (1: by route covered;"
-        " above 1 the faster demonstrations count more)",
+        help="lwr.speed_power: weigh LWR registers by their trace's speed to this power "
+        "(1: by route covered; above 1 the faster demonstrations count more)",
     )
+    add_set_option(tr)
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint")
     tr.add_argument("--no-progress", action="store_true")
     tr.set_defaults(func=cmd_train)
 
-    ev = rsub.add_parser("eval", help="run every task of a kind in a map with a policy")
+    ev = rsub.add_parser(
+        "eval",
+        help="run every task of a kind in a map with a policy",
+        description="Each flag overrides one key of the policy's config.toml ([evaluation]).",
+    )
     ev.add_argument("--policy", type=Path, default=None, help="policy folder (default: shipped)")
-    ev.add_argument("--map", required=True)
-    ev.add_argument("--task", choices=["navigate", "follow"], required=True)
-    ev.add_argument("--mode", choices=["discrete", "continuous"], default="discrete")
-    ev.add_argument("--tasks", type=int, nargs="*", default=None, help="only these task indices")
-    ev.add_argument("--max-steps", type=int, default=1500)
+    ev.add_argument("--map", help="evaluation.map (default: the policy's training map)")
+    ev.add_argument("--task", choices=["navigate", "follow"], help="check the policy's task")
+    ev.add_argument("--mode", choices=["discrete", "continuous"], help="evaluation.mode")
+    ev.add_argument("--tasks", type=int, nargs="*", default=None, help="evaluation.tasks")
+    ev.add_argument("--max-steps", type=int, help="evaluation.max_steps")
+    ev.add_argument("--runs", type=int, default=None, help="runs (default: each task once)")
+    ev.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="run j of task i has noise seed i + 1000 * (seed + lap); default 0 (the chapter's)",
+    )
+    add_set_option(ev)
     ev.add_argument("--json", type=Path, default=None, help="write the results here")
     ev.set_defaults(func=cmd_eval)
 
@@ -76,18 +106,28 @@ def register(sub: argparse._SubParsersAction) -> None:
     ex.set_defaults(func=cmd_experiments)
 
 
-def _map(name: str):
-    from pyrelrl.robot.maps import load_map
+def _path(text: str) -> str:
+    """A map or trace path of the command line (relative to the current directory): made
+    absolute, since the configuration resolves paths relative to its own folder."""
+    p = Path(text)
+    return text if not p.suffix and not p.exists() else str(p.resolve())
 
-    return load_map(name)
+
+def _config(path: Path, flags: list[tuple[tuple[str, ...], Any]], sets: list[str]) -> RunConfig:
+    from pyrelrl import registry
+    from pyrelrl.learn.config import load_config, parse_override
+
+    overrides = [*flags, *(parse_override(s) for s in sets)]
+    return load_config(path, lambda name: registry.get(name).schema(), overrides)
 
 
 def cmd_record(args: argparse.Namespace) -> int:
-    from pyrelrl.robot.pipeline import record_traces
+    from pyrelrl.robot.maps import load_map
+    from pyrelrl.robot.recording import record_traces
 
     if args.driver != "scripted":
         return _record_by_hand(args)
-    traces = record_traces(_map(args.map), args.task, args.n, args.out)
+    traces = record_traces(load_map(args.map), args.task, args.n, args.out)
     ok = sum(bool(t.summary and t.summary.get("success")) for t in traces)
     print(f"{len(traces)} traces written to {args.out} ({ok} successful)")
     return 0
@@ -95,10 +135,11 @@ def cmd_record(args: argparse.Namespace) -> int:
 
 def _record_by_hand(args: argparse.Namespace) -> int:
     """One task driven by a person, saved next to the scripted traces (same format)."""
+    from pyrelrl.robot.maps import load_map
     from pyrelrl.robot.teleop import HandDriver
     from pyrelrl.robot.traces import record_task
 
-    m = _map(args.map)
+    m = load_map(args.map)
     ids = [i for i, tk in enumerate(m.tasks) if tk.kind == args.task]
     index = ids[0] if args.task_index is None and ids else args.task_index
     if index is None or index not in ids:
@@ -116,37 +157,70 @@ def _record_by_hand(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_train(args: argparse.Namespace) -> int:
-    from pyrelrl.robot.pipeline import load_traces, train_policy
+def _flags(pairs: list[tuple[Any, tuple[str, ...]]]) -> list[tuple[tuple[str, ...], Any]]:
+    """(key, value) overrides of the flags that were given."""
+    return [(key, value) for value, key in pairs if value is not None]
 
-    kind = args.task if args.features == "extended" else f"chapter_{args.task}"
-    traces = load_traces(args.traces, kind) if args.traces else None
-    rep = train_policy(
-        _map(args.map),
-        kind,
-        args.out,
-        episodes=args.episodes,
-        seed=args.seed,
-        traces=traces,
-        resume=args.resume,
-        progress=not args.no_progress,
-        checkpoint_every=args.checkpoint_every,
-        lwr_speed_power=args.lwr_speed_power,
+
+def train_config(args: argparse.Namespace) -> RunConfig:
+    """The configuration of ``robot train``: the TOML with the flags applied."""
+    from pyrelrl.robot.spec import SPEC
+    from pyrelrl.robot.state import task_kind
+
+    path = args.config or SPEC.folder() / CONFIGS[args.task or "navigate"]
+    flags = _flags(
+        [
+            (args.map and _path(args.map), ("environment", "map")),
+            (args.traces and [_path(str(args.traces))], ("demonstrations", "files")),
+            (args.episodes, ("training", "episodes")),
+            (args.seed, ("seed",)),
+            (args.checkpoint_every, ("training", "checkpoint_every")),
+            (args.lwr_speed_power, ("lwr", "speed_power")),
+        ]
     )
-    print(json.dumps(rep.__dict__, indent=1))
+    if args.task or args.features:
+        kind = _config(path, [], args.overrides).section("environment").kind
+        task = args.task or task_kind(kind)
+        chapter = (
+            kind.startswith("chapter_") if args.features is None else args.features == "chapter"
+        )
+        flags.append((("environment", "kind"), f"chapter_{task}" if chapter else task))
+    return _config(path, flags, args.overrides)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from pyrelrl.learn.pipeline import run
+    from pyrelrl.robot.spec import SPEC
+
+    config = train_config(args)
+    summary = run(SPEC, config, args.out, resume=args.resume, progress=not args.no_progress)
+    assert summary.policy is not None
+    summary.policy.close()
+    report = {"prepare": summary.prepare, "training": summary.training, **summary.domain_report}
+    print(json.dumps(report, indent=1, default=str))
     return 0
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from pyrelrl.robot.pipeline import evaluate, load_policy, shipped_policy
+    from pyrelrl.learn import Policy
+    from pyrelrl.learn.config import CONFIG_FILE
+    from pyrelrl.robot.spec import SPEC, shipped_policy
+    from pyrelrl.robot.state import task_kind
 
-    folder = args.policy or shipped_policy(args.task)
-    pol = load_policy(folder)
-    from pyrelrl.robot.relational import task_kind
-
-    if task_kind(pol.kind) != args.task:
-        raise ConfigError(f"policy is for {pol.kind}, not {args.task}", folder)
-    res = evaluate(pol, _map(args.map), args.mode, tasks=args.tasks, max_steps=args.max_steps)
+    folder = args.policy or shipped_policy(args.task or "navigate")
+    flags = _flags(
+        [
+            (args.map and _path(args.map), ("evaluation", "map")),
+            (args.mode, ("evaluation", "mode")),
+            (args.tasks, ("evaluation", "tasks")),
+            (args.max_steps, ("evaluation", "max_steps")),
+        ]
+    )
+    config = _config(folder / CONFIG_FILE, flags, args.overrides)
+    with Policy.load(folder) as pol:
+        if args.task is not None and task_kind(pol.kinds[0]) != args.task:
+            raise ConfigError(f"the policy is for {pol.kinds[0]}, not {args.task}", folder)
+        res = SPEC.evaluation(pol, config, runs=args.runs, seed=args.seed)
     print(
         f"{res['map']} {res['task']} {res['mode']}: {res['runs']} runs, success "
         f"{res['success_rate']:.0%}, path error {res['path_error']}, proximity penalty "
@@ -158,7 +232,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 
 def cmd_experiments(args: argparse.Namespace) -> int:
-    from pyrelrl.robot.pipeline import run_experiments, shipped_policy
+    from pyrelrl.robot.experiments import run_experiments
+    from pyrelrl.robot.spec import shipped_policy
 
     policies = {
         "navigate": args.navigate_policy or shipped_policy("navigate"),

@@ -19,8 +19,6 @@ GOAL_RADIUS = 0.5
 FOLLOW_LOST_M = 2.5  # follow fails once the leader is farther than this (after the grace period)
 FOLLOW_GRACE_S = 2.0
 FOLLOW_END_M = 1.6  # at the end the follower must be this close to the leader
-HIT_REWARD = -20.0
-GOAL_REWARD = 100.0
 
 
 @dataclass

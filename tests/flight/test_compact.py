@@ -6,9 +6,10 @@ import math
 
 import pytest
 
+from pyrelrl import registry
 from pyrelrl.engine import Term, t
-from pyrelrl.flight import relational as rel
-from pyrelrl.flight.experiment import experiments_dir, load_experiment
+from pyrelrl.flight import terms
+from pyrelrl.flight.env import Rewards
 from pyrelrl.flight.fly import fly_mission
 from pyrelrl.flight.mission import Mission
 from pyrelrl.flight.pilots import (
@@ -18,13 +19,15 @@ from pyrelrl.flight.pilots import (
     discrete_path_error,
     make_pilot,
 )
+from pyrelrl.flight.sections import kinds_of
 from pyrelrl.flight.sim import FlightSim
 from pyrelrl.learn import Domain
+from pyrelrl.learn.config import load_config
 
 
 @pytest.fixture
 def domain(prolog) -> Domain:
-    return Domain(rel.rules_path(), prolog=prolog)
+    return Domain(terms.rules_path(), prolog=prolog)
 
 
 def state(dist=5000.0, elev=0.0, orient=0.0, roll=0.0, trend=0.0, bank_err=0.0, etrend=0.0):
@@ -50,7 +53,7 @@ def feats(**kw: float) -> dict[str, float]:
 
 
 def test_compact_rstates(domain: Domain) -> None:
-    assert rel.rule_set("compact") == ("al_c", "el_c")
+    assert terms.rule_set("compact") == ("al_c", "el_c")
     s = state(elev=0.7, roll=-36, trend=-1.5, bank_err=16, etrend=0.05)
     assert domain.rstate("al_c", s) == (t("bank_error", "far_right"), t("plane_rol_trend", "dec"))
     assert domain.rstate("el_c", s) == (
@@ -97,18 +100,18 @@ def test_compact_state_slots_and_shaping() -> None:
         roll_deg=10.0,
         bank_error_deg=-35.0,
     )
-    s = rel.StateBuilder(path=True)(f)
+    s = terms.StateBuilder(path=True)(f)
     assert s.args[1] == pytest.approx(10.0)  # line of sight clipped to 12 deg, minus 2
     assert s.args[5] == pytest.approx(10.0 - 40.0)  # commanded bank limited to 40 deg
-    plain = rel.StateBuilder()(f)
+    plain = terms.StateBuilder()(f)
     assert plain.args[1] == 20.0 and plain.args[5] == -35.0
     near = feats(distance_ft=500.0, orientation_deg=30.0, roll_deg=10.0)
-    assert discrete_bank_command(near) == 0.0 and rel.compact_bank_error(near) == 10.0
-    r = rel.Rewards(shaping=2.0)
+    assert discrete_bank_command(near) == 0.0 and terms.compact_bank_error(near) == 10.0
+    r = Rewards(shaping=2.0)
     assert r.shaped("el_c", f) == pytest.approx(-2.0)
     assert r.shaped("el_c", feats(los_elevation_deg=2.5)) == pytest.approx(-2 * math.sqrt(0.5))
     assert r.shaped("al_c", f) == pytest.approx(-2.0)
-    assert r.shaped("el_x", f) == pytest.approx(-2.0) and rel.Rewards().shaped("el_c", f) == 0
+    assert r.shaped("el_x", f) == pytest.approx(-2.0) and Rewards().shaped("el_c", f) == 0
 
 
 def test_discrete_bank_is_no_more_than_the_turn_needs() -> None:
@@ -142,13 +145,18 @@ def test_discrete_pilot_uses_the_executed_stick_values(four_goals: Mission) -> N
     assert isinstance(pilot, DiscretePilot)
     result = fly_mission(FlightSim(), four_goals, pilot, 10, seed=1, on_step=hook)
     assert not result.crashed and result.completed
-    assert {x for x, _ in sticks} <= set(rel.X_VALUES.values())
-    assert {y for _, y in sticks} <= set(rel.Y_VALUES.values())
+    assert {x for x, _ in sticks} <= set(terms.X_VALUES.values())
+    assert {y for _, y in sticks} <= set(terms.Y_VALUES.values())
     # Measured: all four goals within 200 ft and two or three within 100 ft.
     assert result.within_200_rate >= 0.75 and result.within_100_rate >= 0.5
 
 
 def test_compact_config_is_valid() -> None:
-    exp = load_experiment(experiments_dir() / "exp1_compact.toml")
-    assert exp.kinds == ("al_c", "el_c") and exp.r_actions.teacher == "discrete"
-    assert set(exp.traces.pilots) == {"discrete"} and exp.episodes <= 1500
+    spec = registry.get("flight")
+    config = load_config(
+        spec.folder() / "experiments" / "exp1_compact.toml", lambda n: registry.get(n).schema()
+    )
+    assert kinds_of(config) == ("al_c", "el_c")
+    experts = config.section("demonstrations")
+    assert experts.teacher == "discrete" and set(experts.pilots) == {"discrete"}
+    assert config.training.episodes <= 1500

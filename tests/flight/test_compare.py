@@ -9,7 +9,7 @@ import pytest
 
 from pyrelrl.errors import ConfigError
 from pyrelrl.flight.compare import compare, load_run
-from pyrelrl.flight.experiment import learning_curves
+from pyrelrl.flight.curves import learning_curves
 
 
 def _run(folder: Path, name: str, passed: list[bool]) -> Path:
@@ -19,7 +19,7 @@ def _run(folder: Path, name: str, passed: list[bool]) -> Path:
     ]
     folder.mkdir()
     (folder / "curves.json").write_text(json.dumps(learning_curves(history, 2)))
-    meta = {"experiment": name, "r_actions_final": {"al_c": 3, "el_c": 4}, "training": {}}
+    meta = {"name": name, "r_actions": {"al_c": 3, "el_c": 4}, "training": {}}
     (folder / "policy.json").write_text(json.dumps(meta))
     return folder
 
@@ -47,6 +47,6 @@ def test_unfinished_or_corrupt_run_is_named(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="curves.json: missing"):
         load_run(tmp_path)
     run = _run(tmp_path / "r", "x", [True])
-    (run / "policy.json").write_text('{"experiment":\n  oops}')
+    (run / "policy.json").write_text('{"name":\n  oops}')
     with pytest.raises(ConfigError, match=r"policy\.json:2: not valid JSON"):
         load_run(run)

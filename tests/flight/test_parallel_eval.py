@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import json
 
+from pyrelrl import registry
 from pyrelrl.flight import cli
-from pyrelrl.flight.evaluate import evaluate, load_policy, mission_data, shipped_policy_dir
+from pyrelrl.flight.evaluation import evaluate, mission_data, open_policy
 from pyrelrl.flight.mission import parse_mission
 
 SHORT = {
@@ -25,9 +26,11 @@ def test_mission_data_round_trips() -> None:
 
 
 def test_workers_give_the_serial_numbers(tmp_path) -> None:
-    folder = shipped_policy_dir("exp1_compact")
+    folder = registry.get("flight").folder() / "policies" / "exp1_compact"
     mission = parse_mission(SHORT, "short.toml")
-    serial = evaluate(load_policy(folder), mission, turbulence=10, trials=5, seed=3)
+    policy, config = open_policy(folder)
+    with policy:
+        serial = evaluate(policy, config, mission, turbulence=10, trials=5, seed=3)
     out = tmp_path / "par.json"
     argv = ["eval", "--policy", str(folder), "--turbulence", "10", "--trials", "5"]
     mission_file = tmp_path / "short.toml"

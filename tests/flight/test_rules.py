@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from pyrelrl.engine import Term, Var, t
-from pyrelrl.flight import relational as rel
+from pyrelrl.flight import terms
+from pyrelrl.flight.demonstrations import trace_frames
 from pyrelrl.flight.navigation import FEATURE_NAMES
 from pyrelrl.flight.traces import Frame, Trace, TraceHeader
 from pyrelrl.learn import Domain, clone
@@ -13,7 +16,7 @@ from pyrelrl.learn import Domain, clone
 
 @pytest.fixture
 def domain(prolog) -> Domain:
-    return Domain(rel.rules_path(), prolog=prolog)
+    return Domain(terms.rules_path(), prolog=prolog)
 
 
 def state(dist=5000.0, elev=0.0, orient=0.0, roll=0.0, trend=0.0, bank_err=0.0, etrend=0.0):
@@ -144,18 +147,18 @@ def test_stick_bands_agree_with_python(domain: Domain) -> None:
         ),
         module=domain.module,
     )
-    assert list(res["LX"]) == [rel.stick_x_label(x) for x in xs]
-    assert list(res["LY"]) == [rel.stick_y_label(y) for y in ys]
+    assert list(res["LX"]) == [terms.stick_x_label(x) for x in xs]
+    assert list(res["LY"]) == [terms.stick_y_label(y) for y in ys]
     # The chapter's examples of each band.
-    assert [rel.stick_x_label(x) for x in (-0.2, -0.05, 0.0, 0.05, 0.2)] == list(rel.X_LABELS)
-    assert [rel.stick_y_label(y) for y in (0.45, 0.35, 0.25, 0.15, 0.05)] == list(rel.Y_LABELS)
+    assert [terms.stick_x_label(x) for x in (-0.2, -0.05, 0.0, 0.05, 0.2)] == list(terms.X_LABELS)
+    assert [terms.stick_y_label(y) for y in (0.45, 0.35, 0.25, 0.15, 0.05)] == list(terms.Y_LABELS)
     rows = domain.prolog.query_all(t("stick_x_value", Var("L"), Var("V")), module=domain.module)
-    assert {r["L"]: r["V"] for r in rows} == rel.X_VALUES
+    assert {r["L"]: r["V"] for r in rows} == terms.X_VALUES
     rows = domain.prolog.query_all(t("stick_y_value", Var("L"), Var("V")), module=domain.module)
-    assert {r["L"]: r["V"] for r in rows} == rel.Y_VALUES
+    assert {r["L"]: r["V"] for r in rows} == terms.Y_VALUES
     # Executing a label gives a stick inside its own band.
-    assert all(rel.stick_x_label(v) == k for k, v in rel.X_VALUES.items())
-    assert all(rel.stick_y_label(v) == k for k, v in rel.Y_VALUES.items())
+    assert all(terms.stick_x_label(v) == k for k, v in terms.X_VALUES.items())
+    assert all(terms.stick_y_label(v) == k for k, v in terms.Y_VALUES.items())
 
 
 def test_all_r_actions_count_is_1200(domain: Domain) -> None:
@@ -163,7 +166,7 @@ def test_all_r_actions_count_is_1200(domain: Domain) -> None:
     assert domain.all_r_actions("el") == 75
     assert len(domain.r_action_ids("al")) + len(domain.r_action_ids("el")) == 1200
     app = domain.applicable("al", state(dist=500, orient=10, roll=-10, trend=0.0))
-    assert sorted(a[0].args[0] for a in app.values()) == sorted(rel.X_LABELS)
+    assert sorted(a[0].args[0] for a in app.values()) == sorted(terms.X_LABELS)
 
 
 def _frame(step: int, stick: tuple[float, float], **f: float) -> Frame:
@@ -180,7 +183,7 @@ def test_bc_from_a_short_trace(domain: Domain) -> None:
         _frame(3, (0.0, 0.45), distance_ft=50.0, roll_deg=-40.0, elevation_deg=-40.0),
     ]
     trace = Trace(TraceHeader("m", 100.0, "t6texan2", 0, "pid", 0, 10), frames, 4)
-    report = clone(domain, rel.trace_frames(trace, ("al", "el"), "short.jsonl"))
+    report = clone(domain, trace_frames(trace, ("al", "el"), "short.jsonl"))
     assert report.induced == {"al": 3, "el": 3}
     assert report.covered == {"al": 1, "el": 1}
     app = domain.applicable("al", state(orient=40.0))
@@ -190,3 +193,19 @@ def test_bc_from_a_short_trace(domain: Domain) -> None:
     app = domain.applicable("el", state(elev=8.0))
     assert [a for acts in app.values() for a in acts] == [t("move_stick", "up")]
     assert domain.applicable("al", state(orient=10.0)) == {}
+
+
+def test_all_r_actions_file_reloads_as_the_same_clauses(prolog, tmp_path) -> None:
+    """The learned file of an all-r-actions run (experiments 4 and 5) is what was asserted:
+    each of the 1,200 clauses names one state variable in its head and every precondition
+    (a large result once came back with variables renamed by a garbage collection)."""
+    learned = tmp_path / "learned.pl"
+    with Domain(terms.rules_path(), prolog=prolog, learned=learned) as d:
+        d.all_r_actions("al")
+        d.all_r_actions("el")
+    clauses = [line for line in learned.read_text().splitlines() if line.startswith("flight:(")]
+    assert len(clauses) == 1200
+    for text in clauses:
+        head, body = text.split(":-")
+        state = head.split(", ")[2]
+        assert re.findall(r"\((\w+), \w+\)", body) == [state] * body.count("("), text

@@ -1,9 +1,7 @@
-"""KRK relations in Prolog, move generation, the fast index, cloning and consistency."""
+"""KRK relations in Prolog, move generation, relrl's index on KRK, cloning and consistency."""
 
 from __future__ import annotations
 
-import json
-from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -12,31 +10,35 @@ import pytest
 from pyrelrl.engine import Term, Var, qualified, t
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Board, Move, Position
-from pyrelrl.krk.learning import clone_games, fallback_path, read_trace_games
+from pyrelrl.krk.demonstrations import frames, read_trace_games, with_optimal_ties
 from pyrelrl.krk.relational import (
     KIND,
-    KRKDomain,
+    fallback_path,
+    krk_domain,
     move_term,
     position_term,
     term_move,
     term_position,
 )
 from pyrelrl.krk.tablebase import Tablebase
+from pyrelrl.learn import Domain, QTable, clone
+from pyrelrl.learn.seeding import Demonstrations, add_post_bonus
+from pyrelrl.paths import domain_dir
+from tests.krk.krk_index import P, clause_by_clause, indexed, legal_positions
+
+POLICY = domain_dir("krk") / "policies" / "default"
 
 
 @pytest.fixture
 def dom(prolog, tmp_path):
-    d = KRKDomain(prolog=prolog, learned=tmp_path / "learned.pl")
+    d = krk_domain(prolog=prolog, learned=tmp_path / "learned.pl")
     yield d
-    d.reset_learned()
+    if not d.closed:
+        d.reset_learned()
+        d.close()
 
 
-def P(wk: str, wr: str, bk: str, n: int = 8) -> Term:
-    b = Board.of(n)
-    return position_term(Position(b.parse(wk), b.parse(wr), b.parse(bk), "w"), n)
-
-
-def feats(d: KRKDomain, s: Term) -> dict[str, object]:
+def feats(d: Domain, s: Term) -> dict[str, object]:
     return {a.name: a.args[0] for a in d.rstate(KIND, s)}
 
 
@@ -107,19 +109,12 @@ def test_postconditions_check_mate_stalemate(dom):
 
 @pytest.mark.parametrize("n", [5, 8, 12])
 def test_prolog_moves_equal_python_moves(dom, n):
-    tb_free = Board.of(n)
-    rng = np.random.default_rng(n)
-    checked = 0
-    while checked < 40:
-        sq = [tuple(int(v) for v in rng.integers(0, n, 2)) for _ in range(3)]
-        pos = Position(sq[0], sq[1], sq[2], "w")
-        if not tb_free.legal(pos):
-            continue
+    board = Board.of(n)
+    for pos in legal_positions(n, 40, n):
         rows = dom.prolog.query_all(
             t("transition", KIND, position_term(pos, n), Var("M"), Var("_")), module="krk"
         )
-        assert sorted(term_move(r["M"]) for r in rows) == sorted(tb_free.white_moves(pos))
-        checked += 1
+        assert sorted(term_move(r["M"]) for r in rows) == sorted(board.white_moves(pos))
 
 
 def test_term_round_trip_and_bad_terms():
@@ -145,9 +140,10 @@ def test_induction_from_tiny_trace_and_fast_index(dom, tb5, tmp_path):
     path = tmp_path / "tiny.jsonl"
     _trace(tb5, path)
     games = read_trace_games([path])
-    st = clone_games(dom, games, "tiny.jsonl")
+    st = clone(dom, frames(games, "tiny.jsonl"))
     white = sum(p.side == "w" for g in games for p in g)
-    assert st.frames == white and st.induced + st.covered == white and st.induced >= 1
+    induced, covered = st.induced[KIND], st.covered.get(KIND, 0)
+    assert st.frames == white and induced + covered == white and induced >= 1
     text = (tmp_path / "learned.pl").read_text()
     assert "from tiny.jsonl game 0 ply 0 (optimal)" in text
     assert "transition(krk" in text and "box_change(" in text
@@ -157,54 +153,62 @@ def test_induction_from_tiny_trace_and_fast_index(dom, tb5, tmp_path):
             if p.side == "w":
                 _, app = dom.rstate_and_actions(KIND, position_term(p.position, 5))
                 assert any(move_term(p.move) in ms for ms in app.values())
-    assert clone_games(dom, games).induced == 0
-    # The signature index answers exactly what relrl's clause-by-clause applicable/4 does.
+    assert clone(dom, frames(games)).induced == {KIND: 0}
+    # The index (extended clause by clause while cloning) answers exactly what calling every
+    # clause does.
     rng = np.random.default_rng(0)
     for _ in range(30):
         s = position_term(tb5.sample_won_white(rng), 5)
-        dom.clear_cache()
-        assert dom.rstate_and_actions(KIND, s) == dom.generic_rstate_and_actions(s)
+        assert indexed(dom, s) == clause_by_clause(dom, s)
 
 
-def test_fast_post_key_matches_post_features(dom, tb5):
-    rng = np.random.default_rng(1)
-    for _ in range(20):
-        s = position_term(tb5.sample_won_white(rng), 5)
+@pytest.mark.parametrize("n", [5, 8, 12])
+def test_post_signature_hook_agrees_with_the_post_features(dom, tb5, tb8, n):
+    """krk:post_signature/4 (relrl's hook, which relrl uses instead of the separate post
+    features) gives, for every legal move, exactly the one value of each post feature."""
+    for pos in legal_positions(n, 15, n):
+        s = position_term(pos, n)
+        s2 = Var("S2")
         rows = dom.prolog.query_all(
             t(
                 ",",
-                t("transition", KIND, s, Var("M"), Var("S2")),
+                qualified("krk", t("transition", KIND, s, Var("M"), s2)),
                 t(
                     ",",
-                    t("post_key_fast", s, Var("S2"), Var("K")),
+                    qualified("krk", t("post_signature", KIND, s, s2, Var("Hook"))),
                     t(
-                        "findall",
-                        Var("V"),
+                        ",",
                         t(
-                            ",",
-                            t("post_feature", KIND, Var("F")),
-                            t("post_val", s, Var("S2"), Var("F"), Var("V")),
+                            "findall",
+                            Var("V"),
+                            t(
+                                ",",
+                                qualified("krk", t("post_feature", KIND, Var("F"))),
+                                t("call", t(":", "krk", Var("F")), s, s2, Var("V")),
+                            ),
+                            Var("Each"),
                         ),
-                        Var("K2"),
+                        qualified("relrl", t("post_values", "krk", KIND, s, s2, Var("Relrl"))),
                     ),
                 ),
-            ),
-            module="krk",
+            )
         )
-        assert rows and all(r["K"] == r["K2"] for r in rows)
+        assert rows
+        for r in rows:
+            assert len(r["Each"]) == 12 and r["Hook"] == r["Each"] == r["Relrl"]
 
 
 def test_consistency_on_sampled_positions(dom, tb5, tmp_path):
     path = tmp_path / "t.jsonl"
     _trace(tb5, path, games=20)
-    clone_games(dom, read_trace_games([path]))
+    clone(dom, frames(read_trace_games([path])))
     dom.consult_extra(fallback_path())
     rng = np.random.default_rng(2)
     states = [position_term(tb5.sample_won_white(rng), 5) for _ in range(150)]
     violations = dom.consistency(KIND, states)
     # Fallback r-actions have no preconditions, but a position without any safe king (or
     # rook) move exists, so even they can be missing in a few instances.
-    fallback = [v for v in violations if v.id >= 900001]
+    fallback = [v for v in violations if v.id in dom.fallbacks()]
     assert sum(v.instances - v.applicable for v in fallback) <= 0.05 * len(states)
     # Postconditions make some induced r-actions instance-dependent (the chapter's caveat);
     # the checker names them, each with how often it applied.
@@ -279,24 +283,8 @@ def test_fallback_squeezes_where_the_white_king_can_guard_the_rook(dom, tb8):
     assert Move("rook", b.parse("c4"), b.parse("d4")) not in {term_move(m) for m in app[900001]}
 
 
-def test_shipped_policy_answers_best_action(prolog):
-    from pyrelrl.krk.learning import load_policy
-    from pyrelrl.paths import domain_dir
-
-    folder = domain_dir("krk") / "policies" / "default"
-    d, q = load_policy(folder)
-    assert len(q) > 100
-    meta = json.loads((folder / "README.json").read_text())
-    assert meta["size"] == 8
-    s = P("e6", "a1", "e8")
-    res = d.prolog.query_once(
-        t("best_action", "krk", KIND, s, Var("Id"), Var("Ms")), module="relrl"
-    )
-    assert res is not None and res["Ms"]
-
-
 def test_move_delta_and_optimal_ties(tb5):
-    from pyrelrl.krk.learning import move_delta, with_optimal_ties
+    from pyrelrl.krk.judgement import move_delta
     from pyrelrl.krk.traces import TracePly
 
     board = tb5.board
@@ -323,32 +311,36 @@ def test_move_delta_and_optimal_ties(tb5):
     assert [p.expert for p in game].count("optimal") == 1
 
 
+def _quality(dom: Domain, tb: Tablebase, games: list, q: QTable) -> dict:
+    from pyrelrl.krk.quality import QualityParams, QualitySeeding
+
+    return QualitySeeding(QualityParams(), tb)(dom, {KIND: q}, Demonstrations(frames(games)))
+
+
 def test_quality_seed_ranks_the_optimal_class_first(dom, tb5, tmp_path):
-    from pyrelrl.krk.learning import move_delta, quality_seed, with_optimal_ties
-    from pyrelrl.learn import QTable
+    from pyrelrl.krk.judgement import move_delta
 
     path = tmp_path / "t.jsonl"
     _trace(tb5, path, games=10)
     games = with_optimal_ties(read_trace_games([path]), tb5)
-    clone_games(dom, games)
+    clone(dom, frames(games))
     q = QTable(-62.0)
-    frames = quality_seed(dom, q, games, tb5)
-    assert frames > 0 and len(q) > 0
+    assert _quality(dom, tb5, games, q)["frames"] > 0 and len(q) > 0
     assert all(-60.0 <= v <= -10.0 for _, v in q.values.items())
     # Seeded from one position, an r-action all of whose instances are optimal gets the top
     # value and one whose instances all lose the rook or stalemate the bottom.
     pos = games[0][0].position
     one = QTable(-62.0)
-    assert quality_seed(dom, one, [[games[0][0]]], tb5) == 1
+    assert _quality(dom, tb5, [[games[0][0]]], one)["frames"] == 1
     rs, app = dom.rstate_and_actions(KIND, position_term(pos, 5))
     best = {move_term(m) for m in tb5.best_white_moves(pos)}
-    tops = [i for i, ms in app.items() if i < 900001 and set(ms) <= best]
+    tops = [i for i, ms in app.items() if i not in dom.fallbacks() and set(ms) <= best]
     assert tops and all(one[rs, i] == pytest.approx(-10.0) for i in tops)
     # The fallback is judged by its moves like every other r-action; the last resort, never
     # offered beside them, is not seeded at all.
     dom.consult_extra(fallback_path())
     fb = QTable(-62.0)
-    quality_seed(dom, fb, [[games[0][0]]], tb5)
+    _quality(dom, tb5, [[games[0][0]]], fb)
     rs, app = dom.rstate_and_actions(KIND, position_term(pos, 5))
     waste = np.mean([move_delta(tb5, pos, term_move(m), 30.0) for m in app[900001]])
     assert fb[rs, 900001] == pytest.approx(-60.0 + 50.0 / (1.0 + waste))
@@ -367,18 +359,15 @@ def _post_values(body: object, name: str) -> list[str]:
 def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_so(
     dom, tb5, tmp_path
 ):
-    from pyrelrl.krk.learning import add_box_change_prior, quality_seed, with_optimal_ties
-    from pyrelrl.learn import QTable
-
     path = tmp_path / "t.jsonl"
     _trace(tb5, path, games=10)
     games = with_optimal_ties(read_trace_games([path]), tb5)
-    clone_games(dom, games)
-    shrinks = dom.r_actions_with_post("box_change", "shrinks")
-    grows = dom.r_actions_with_post("box_change", "grows")
-    # Read back from the clauses themselves: r_action_post/3 agrees with the clause bodies.
+    clone(dom, frames(games))
+    shrinks = dom.r_actions_with_post(KIND, "box_change", "shrinks")
+    grows = dom.r_actions_with_post(KIND, "box_change", "grows")
+    # Read back from the clauses themselves: r_action_post/5 agrees with the clause bodies.
     checked = 0
-    posts = dom.r_action_posts(dom.r_action_ids(KIND))
+    posts = dom.r_action_posts(KIND, dom.r_action_ids(KIND))
     for i in dom.r_action_ids(KIND):
         res = dom.prolog.query_once(
             t("clause", t("r_action", i, KIND, Var("S1"), Var("A"), Var("S2")), Var("B")),
@@ -387,19 +376,24 @@ def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_s
         if res is not None:
             values = _post_values(res["B"], "box_change")
             assert ("shrinks" in values, "grows" in values) == (i in shrinks, i in grows)
-            # Only induced r-actions (ids 1..) have a signature row, and so a piece and post.
-            assert (i in posts) == bool(values) == (0 < i < 900001)
+            # Only induced r-actions have a signature row, and so a generalized action and post
+            # (r-action 0 of the rules is hand-written in another shape).
+            assert (i in posts) == bool(values) == (i != 0)
             if values:
-                piece, post = posts[i]
-                assert [post["box_change"]] == values and piece == str(res["A"].args[0])
+                general, post = posts[i]
+                assert [post["box_change"]] == values and general.name == "move"
+                assert general.args[0] == res["A"].args[0]
+                assert all(isinstance(a, Var) for a in general.args[1:])
                 assert {"outcome", "box_change", "kings_change"} <= post.keys()
+                assert len(post) == 12
             checked += 1
     assert checked > len(shrinks) + len(grows) and shrinks and grows
+    # train.toml's [seeding.post_bonus] box_change = { shrinks = ..., grows = ... }
     plain, prior = QTable(-62.0), QTable(-62.0)
-    quality_seed(dom, plain, games, tb5)
-    quality_seed(dom, prior, games, tb5)
-    assert add_box_change_prior(dom, plain, 0.0, 0.0) == (0, 0)
-    up, down = add_box_change_prior(dom, prior, 2.5, 1.5)
+    _quality(dom, tb5, games, plain)
+    _quality(dom, tb5, games, prior)
+    changed = add_post_bonus(dom, {KIND: prior}, {"box_change": {"shrinks": 2.5, "grows": -1.5}})
+    up, down = changed["box_change=shrinks"], changed["box_change=grows"]
     assert plain.values.keys() == prior.values.keys()
     for key, v in plain.values.items():
         delta = 2.5 if key[1] in shrinks else -1.5 if key[1] in grows else 0.0
@@ -408,124 +402,58 @@ def test_box_change_prior_moves_exactly_the_r_actions_whose_postcondition_says_s
     assert down == sum(k[1] in grows for k in plain.values) > 0
 
 
-def test_reindex_and_r_action_post_answer_once(dom):
-    """reindex/0 once left a choice point that re-ran every caller's goal on backtracking,
-    so the first r_action_post/3 query in a fresh swipl answered each r-action twice."""
-    for goal in (
-        qualified("krk", "reindex"),
-        qualified("krk", t("r_action_post", 0, Var("F"), Var("V"))),
-    ):
+def test_r_action_post_answers_once_from_a_fresh_index(dom, tb5):
+    """The first r_action_post/5 query builds the index; each post feature of an induced
+    r-action is answered once (KRK's own index once left a choice point that re-ran every
+    caller's goal, answering each r-action twice), and r-action 0 has no rows."""
+    s = position_term(tb5.sample_won_white(np.random.default_rng(3)), 5)
+    king = [m for m in _moves(dom, s) if m.args[0] == "king"][0]
+    res = dom.induce(KIND, s, king)
+    assert res.new
+    rid = res.id
+
+    def count(goal: Term) -> int:
         res = dom.prolog.query_once(t("aggregate_all", "count", goal, Var("N")))
-        assert res is not None and res["N"] in (0, 1)
-    res = dom.prolog.query_once(
-        t("aggregate_all", "count", qualified("krk", t("index_size", Var("_"))), Var("N"))
+        assert res is not None
+        return res["N"]
+
+    dom.prolog.query_once(
+        t("retractall", qualified("relrl", t("compiled_gen_", "krk", KIND, Var("_"))))
     )
-    assert res is not None and res["N"] == 1
+    assert count(qualified("relrl", t("r_action_post", "krk", KIND, rid, Var("F"), Var("V")))) == 12
+    assert count(qualified("relrl", t("r_action_post", "krk", KIND, 0, Var("F"), Var("V")))) == 0
+    assert count(qualified("relrl", t("r_action_general", "krk", KIND, rid, Var("G")))) == 1
+    assert count(qualified("relrl", t("compiled_gen_", "krk", KIND, Var("_")))) == 1
 
 
-def test_prolog_best_fresh_action_leaves_out_what_leads_back(prolog):
-    """relrl:best_fresh_action/6 is the Prolog side of avoid_revisits: with the successors
-    of the best r-action's moves visited, it answers what Python's rule keeps and ranks
-    first."""
-    from pyrelrl.krk.learning import load_policy
-    from pyrelrl.learn import offered
-    from pyrelrl.paths import domain_dir
-
-    folder = domain_dir("krk") / "policies" / "default"
-    d, q = load_policy(folder)
-    d.prolog.consult(folder / "policy.pl")
-    tb = Tablebase.load_or_build(8)
-    board = tb.board
-    rng = np.random.default_rng(6)
-    checked = 0
-    while checked < 5:
-        pos = tb.sample_won_white(rng)
-        s = position_term(pos, 8)
-        rs, app = d.rstate_and_actions(KIND, s)
-        if len(app) < 2:
-            continue
-
-        best = _best_fresh(d, s, [])["Id"]
-        assert q[rs, best] == max(q[rs, i] for i in app)
-        after = {board.apply(pos, term_move(m)) for m in app[best]}
-        second = _best_fresh(d, s, [position_term(p, 8) for p in after])
-        kept = offered(app, d.last_resorts(), partial(_leads, board, pos, into=after))
-        assert best not in kept and second["Id"] in kept
-        assert q[rs, second["Id"]] == max(q[rs, i] for i in kept)
-        assert sorted(map(str, second["Ms"])) == sorted(map(str, kept[second["Id"]]))
-        # Every successor visited: nothing fresh anywhere, so the plain best action.
-        every = [position_term(board.apply(pos, m), 8) for m in board.white_moves(pos)]
-        assert _best_fresh(d, s, every)["Id"] == best
-        checked += 1
-
-
-def test_a_cornered_white_king_walks_out_by_the_last_resort(prolog):
-    """5x5, white king a1 kept in its corner by the black king on b3: the learned r-action
-    met there and the moves of fallback 900001 are all rook moves, so under avoid_revisits
-    the game would loop once every rook move led back (before the last resort, that was
-    every 5x5 failure). The last resort 900002 (every safe move) is offered exactly then, in
-    Python and in Prolog, and walks the king out.
-    """
-    from pyrelrl.krk.learning import load_policy
-    from pyrelrl.learn import offered
-    from pyrelrl.paths import domain_dir
-
-    folder = domain_dir("krk") / "policies" / "default"
-    d, q = load_policy(folder)
-    d.prolog.consult(folder / "policy.pl")
-    assert d.last_resorts() == {900002}
-    tb = Tablebase.load_or_build(5)
-    board = tb.board
-    pos = Position((0, 0), (4, 0), (1, 2), "w")  # WK a1, WR e1, BK b3
-    s = position_term(pos, 5)
-    _, app = d.rstate_and_actions(KIND, s)
-    assert 900002 in app
-    regular = [term_move(m) for i, ms in app.items() if i != 900002 for m in ms]
-    assert {m.piece for m in regular} == {"rook"}
-    assert 900002 not in offered(app, d.last_resorts())
-    rook_after = {board.apply(pos, m) for m in regular}
-    lead_back = partial(_leads, board, pos, into=rook_after)
-    kept = offered(app, d.last_resorts(), lead_back)
-    assert list(kept) == [900002]
-    assert "king" in {term_move(m).piece for m in kept[900002]}
-    fresh = _best_fresh(d, s, [position_term(p, 5) for p in rook_after])
-    assert fresh["Id"] == 900002
-    assert sorted(map(str, fresh["Ms"])) == sorted(map(str, kept[900002]))
-    assert _best_fresh(d, s, [])["Id"] != 900002
-    # The index answers 900002 from the move keys (key_r_action): still exactly its clause.
-    rng = np.random.default_rng(2)
-    for _ in range(8):
-        s = position_term(tb.sample_won_white(rng), 5)
-        d.clear_cache()
-        assert d.rstate_and_actions(KIND, s) == d.generic_rstate_and_actions(s)
-
-
-def _best_fresh(d: KRKDomain, s: Term, visited: list[Term]) -> dict:
-    goal = t("best_fresh_action", "krk", KIND, s, visited, Var("Id"), Var("Ms"))
-    return d.prolog.query_once(goal, module="relrl")
-
-
-def _leads(board: Board, pos: Position, move: Term, into: set[Position]) -> bool:
-    return board.apply(pos, term_move(move)) in into
+def _moves(d: Domain, s: Term) -> list[Term]:
+    rows = d.prolog.query_all(t("transition", KIND, s, Var("M"), Var("_")), module="krk")
+    return [r["M"] for r in rows]
 
 
 def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_path, tb5):
     """Cloning into a fresh domain after an earlier run in the same Prolog engine: every
-    induced r-action still goes to the signature index. One r_action clause with another
-    body module (the fallback file used to be one) makes SWI-Prolog report every later body
-    as krk:Body; the index used to miss them all, and cloning and play ran 3-7 times slower.
-    That the fallback itself keeps bodies plain is tested in a clean swipl (test_krk_cli).
+    induced r-action still goes to the signature rows of relrl's index. One r_action clause
+    with another body module (the fallback file used to be one) makes SWI-Prolog report every
+    later body as krk:Body; KRK's own index used to miss them all, and cloning and play ran
+    3-7 times slower. That the fallback itself keeps bodies plain is tested in a clean swipl
+    (test_krk_cli).
     """
-    from pyrelrl.krk.learning import expert_traces, make_domain
+    from pyrelrl.krk.demonstrations import expert_traces
+    from pyrelrl.krk.sections import Experts
 
-    def count(d: KRKDomain, name: str, arity: int) -> int:
-        head = Term(name, *[Var(f"_{i}") for i in range(arity)])
+    def count(d: Domain, name: str, arity: int) -> int:
+        d.rstate_and_actions(KIND, position_term(tb5.sample_won_white(np.random.default_rng(0)), 5))
+        args = [Var(f"_{i}") for i in range(arity)]
+        args[1 if name in ("sig_", "exact_", "post_exact_") else 0] = "krk"
+        args[2 if name in ("sig_", "exact_", "post_exact_") else 1] = KIND
         res = d.prolog.query_once(
-            t("predicate_property", qualified("krk", head), t("number_of_clauses", Var("N")))
+            t("aggregate_all", "count", qualified("relrl", Term(name, *args)), Var("N"))
         )
-        return res["N"] if res else 0
+        assert res is not None
+        return res["N"]
 
-    def qualified_body(d: KRKDomain, rid: int) -> bool:
+    def qualified_body(d: Domain, rid: int) -> bool:
         head = t("r_action", rid, KIND, Var("S"), Var("M"), Var("S2"))
         res = d.prolog.query_once(t("clause", qualified("krk", head), Var("B")))
         body = res["B"]
@@ -539,14 +467,73 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
         "krk:outcome(S1, S2, mate).\n"
     )
     for run in range(2):
-        d = make_domain(tmp_path / f"run{run}", fresh=True, prolog=prolog)
-        st = clone_games(d, expert_traces(tb5, 3, run), "traces")
+        d = krk_domain(prolog=prolog, learned=tmp_path / f"run{run}" / "learned.pl")
+        induced = clone(d, frames(expert_traces(tb5, Experts(games=3), run))).induced[KIND]
         d.consult_extra(fallback_path())
-        assert st.induced > 0
+        assert induced > 0
         if run == 1:  # after the old-style file: krk:Body from then on (the engine is shared)
             assert qualified_body(d, 1)
-        assert count(d, "r_sig", 5) == st.induced
-        assert count(d, "generic_r_action", 1) == 2  # r-action 0 of the rules, fallback 900001
-        assert count(d, "key_sig", 2) == 1  # fallback 900002, answered from the move keys
+        assert count(d, "sig_", 7) == induced
+        # r-action 0 of the rules and fallback 900001: the rest of their bodies runs.
+        assert count(d, "subset_", 5) == 2 and count(d, "general_", 4) == 0
+        assert count(d, "sig_test_", 4) == 1  # fallback 900002, answered from the signatures
         d.consult_extra(extra)
-    d.reset_learned()
+        assert count(d, "post_subset_", 6) == 1  # 900009: no precondition, one post feature
+        d.reset_learned()
+        d.close()
+
+
+def test_indexed_answers_are_every_clauses_with_the_shipped_policy(prolog):
+    """With the shipped learned r-actions and fallbacks (signature rows, signature_test/3,
+    clauses called as they stand), relrl's index answers exactly what calling every clause
+    does, on the training board and on others; relrl:applicable/4 agrees too."""
+    with krk_domain(prolog=prolog, cache_size=0) as d:
+        d.consult_extra(POLICY / "learned.pl")
+        d.consult_extra(fallback_path())
+        assert len(d.r_action_ids(KIND)) == 7678
+        for n, count in ((8, 25), (5, 8), (12, 8)):
+            for s in (position_term(p, n) for p in legal_positions(n, count, n)):
+                got = indexed(d, s)
+                assert got == clause_by_clause(d, s), s
+                assert d.applicable(KIND, s) == got[1]
+        d.reset_learned()
+
+
+def test_fallbacks_cover_nothing_so_cloning_still_induces(dom):
+    """fallback/1 r-actions are offered like any other but never cover an expert's move:
+    cloning after fallback.pl induces where only they apply."""
+    dom.consult_extra(fallback_path())
+    assert dom.fallbacks() == {900001, 900002}
+    s = P("a1", "h4", "e6")
+    _, app = indexed(dom, s)
+    assert {900001, 900002} <= app.keys()
+    m = next(m for m in app[900002] if term_move(m).piece == "king")
+    assert dom.covering(KIND, s, m) is None
+    res = dom.induce(KIND, s, m, "test")
+    assert res.new and res.id == 900003
+    assert dom.covering(KIND, s, m) == 900003
+    assert dom.induce(KIND, s, m).id == 900003
+    assert {900001, 900002, 900003} <= dom.rstate_and_actions(KIND, s)[1].keys()
+    # Without the declaration the last resort would cover it.
+    fact = qualified("krk", t("fallback", 900002))
+    dom.prolog.retract(fact)
+    try:
+        other = next(
+            x for x in app[900002] if term_move(x).piece == "rook" and x not in app.get(900001, [])
+        )
+        assert dom.covering(KIND, s, other) == 900002
+    finally:
+        dom.prolog.assertz(fact)
+    assert dom.covering(KIND, s, other) is None
+
+
+def test_signature_test_r_action_answers_what_its_clause_does(dom, tb8):
+    """r-action 900002 is declared signature_test(krk, 900002, safe_signature): the index
+    answers it from the post signatures, and that is exactly its clause's answer."""
+    dom.consult_extra(fallback_path())
+    for s in (position_term(p, 8) for p in legal_positions(8, 20, 4)):
+        _, app = indexed(dom, s)
+        rows = dom.prolog.query_all(
+            t("r_action", 900002, KIND, s, Var("A"), Var("_")), module="krk"
+        )
+        assert sorted(map(str, app.get(900002, []))) == sorted({str(r["A"]) for r in rows})

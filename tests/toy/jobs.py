@@ -9,11 +9,11 @@ import signal
 from pathlib import Path
 from typing import Any
 
+from examples.gridworld.gridworld import ExpertTeacher, GridEnv
 from pyrelrl.engine import get_prolog
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.learn import Domain, WatkinsQLambda, train
 from tests.conftest import TOY_RULES
-from tests.toy.env import ExpertTeacher, GridEnv
 
 
 def train_toy(out: Path, episodes: int, seed: int, resume: bool, backend: str) -> dict:
@@ -26,7 +26,7 @@ def train_toy(out: Path, episodes: int, seed: int, resume: bool, backend: str) -
         agents,
         episodes=episodes,
         seed=seed,
-        checkpoint_dir=out / "ckpt",
+        run=out / "ckpt",
         checkpoint_every=5,
         resume=resume,
         progress=False,

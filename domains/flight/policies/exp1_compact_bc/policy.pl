@@ -1,9 +1,11 @@
-%  Policy learned by pyrelrl for domain module flight.
-%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and
-%  learned.pl, then ask relrl:best_action(Domain, Kind, State, Id, Moves).
-:- dynamic flight:q/3, flight:best_r_action/2.
-:- multifile flight:q/3, flight:best_r_action/2.
+%  Policy learned by pyrelrl for domain module flight: q(RState, Id, Q),
+%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).
+%  Consult load.pl, then ask relrl:best_action(Module, Kind, State, Id, Moves).
+:- dynamic flight:q/3, flight:q_default/2, flight:best_r_action/2.
+:- multifile flight:q/3, flight:q_default/2, flight:best_r_action/2.
 
+flight:q_default(al_c, -30.0).
+flight:q_default(el_c, -30.0).
 flight:q([bank_error(far_left), plane_rol_trend(inc)], 7, -13.125).
 flight:q([bank_error(far_left), plane_rol_trend(inc)], 8, -26.875).
 flight:q([bank_error(far_left), plane_rol_trend(std)], 6, -10.0).

@@ -1,9 +1,11 @@
-%  Policy learned by pyrelrl for domain module flight.
-%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and
-%  learned.pl, then ask relrl:best_action(Domain, Kind, State, Id, Moves).
-:- dynamic flight:q/3, flight:best_r_action/2.
-:- multifile flight:q/3, flight:best_r_action/2.
+%  Policy learned by pyrelrl for domain module flight: q(RState, Id, Q),
+%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).
+%  Consult load.pl, then ask relrl:best_action(Module, Kind, State, Id, Moves).
+:- dynamic flight:q/3, flight:q_default/2, flight:best_r_action/2.
+:- multifile flight:q/3, flight:q_default/2, flight:best_r_action/2.
 
+flight:q_default(al_x, -1.0).
+flight:q_default(el_x, -1.0).
 flight:q([bank_error(far_left), distance_goal(close), orientation_goal(far_right), plane_rol_trend(dec)], 200, 5.524441485953899).
 flight:q([bank_error(far_left), distance_goal(close), orientation_goal(far_right), plane_rol_trend(inc)], 21, 5.281862781762891).
 flight:q([bank_error(far_left), distance_goal(close), orientation_goal(far_right), plane_rol_trend(inc)], 311, 5.776760954791619).

@@ -1,9 +1,10 @@
-%  Policy learned by pyrelrl for domain module krk.
-%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and
-%  learned.pl, then ask relrl:best_action(Domain, Kind, State, Id, Moves).
-:- dynamic krk:q/3, krk:best_r_action/2.
-:- multifile krk:q/3, krk:best_r_action/2.
+%  Policy learned by pyrelrl for domain module krk: q(RState, Id, Q),
+%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).
+%  Consult load.pl, then ask relrl:best_action(Module, Kind, State, Id, Moves).
+:- dynamic krk:q/3, krk:q_default/2, krk:best_r_action/2.
+:- multifile krk:q/3, krk:q_default/2, krk:best_r_action/2.
 
+krk:q_default(krk, -62.0).
 krk:q([bk_edge(centre), box(box(4, 4)), king_dist(d2), l_pattern(no), opposition(no), rook_divides(no), rook_protected(no), rook_threatened(yes), wk_behind(both), wk_box(inside)], 6837, -37.0).
 krk:q([bk_edge(centre), box(box(4, 4)), king_dist(d2), l_pattern(no), opposition(no), rook_divides(no), rook_protected(no), rook_threatened(yes), wk_behind(both), wk_box(inside)], 6838, -1.1023980114152478).
 krk:q([bk_edge(centre), box(box(4, 4)), king_dist(d2), l_pattern(no), opposition(no), rook_divides(no), rook_protected(no), rook_threatened(yes), wk_behind(both), wk_box(inside)], 6839, -35.33333333333333).

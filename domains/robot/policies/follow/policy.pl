@@ -1,9 +1,10 @@
-%  Policy learned by pyrelrl for domain module robot.
-%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and
-%  learned.pl, then ask relrl:best_action(Domain, Kind, State, Id, Moves).
-:- dynamic robot:q/3, robot:best_r_action/2.
-:- multifile robot:q/3, robot:best_r_action/2.
+%  Policy learned by pyrelrl for domain module robot: q(RState, Id, Q),
+%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).
+%  Consult load.pl, then ask relrl:best_action(Module, Kind, State, Id, Moves).
+:- dynamic robot:q/3, robot:q_default/2, robot:best_r_action/2.
+:- multifile robot:q/3, robot:q_default/2, robot:best_r_action/2.
 
+robot:q_default(follow, -1.0).
 robot:q([free_ahead(blocked), goal_reached(false), leader_gap(far), route_heading(off), route_position(pos(front_left, close)), side_clearance(ok)], 72, 3.9110736899443124).
 robot:q([free_ahead(blocked), goal_reached(false), leader_gap(far), route_heading(off), route_position(pos(front_left, close)), side_clearance(right_tight)], 73, -0.0703711894029036).
 robot:q([free_ahead(blocked), goal_reached(false), leader_gap(far), route_heading(off), route_position(pos(front_right, close)), side_clearance(left_tight)], 64, -0.5711028330345261).

@@ -1,9 +1,10 @@
-%  Policy learned by pyrelrl for domain module robot.
-%  q(RState, Id, Q) and best_r_action(RState, Id); consult after rules.pl and
-%  learned.pl, then ask relrl:best_action(Domain, Kind, State, Id, Moves).
-:- dynamic robot:q/3, robot:best_r_action/2.
-:- multifile robot:q/3, robot:best_r_action/2.
+%  Policy learned by pyrelrl for domain module robot: q(RState, Id, Q),
+%  q_default(Kind, Q) for pairs never learned, best_r_action(RState, Id).
+%  Consult load.pl, then ask relrl:best_action(Module, Kind, State, Id, Moves).
+:- dynamic robot:q/3, robot:q_default/2, robot:best_r_action/2.
+:- multifile robot:q/3, robot:q_default/2, robot:best_r_action/2.
 
+robot:q_default(navigate, -1.0).
 robot:q([free_ahead(blocked), goal_reached(false), route_heading(ahead), route_position(pos(front, close)), side_clearance(left_tight)], 62, -0.7449760026502479).
 robot:q([free_ahead(blocked), goal_reached(false), route_heading(ahead), route_position(pos(front, close)), side_clearance(right_tight)], 58, -0.6598529431362847).
 robot:q([free_ahead(blocked), goal_reached(false), route_heading(off), route_position(pos(back_left, close)), side_clearance(ok)], 59, -0.2591188446356061).

@@ -1,0 +1,6 @@
+%  Loads this policy into a plain SWI-Prolog:  swipl load.pl
+%  then e.g.  ?- relrl:best_action(flight, Kind, State, Id, Moves).
+:- ensure_loaded('../../../../prolog/relrl.pl').
+:- ensure_loaded('../../rules.pl').
+:- ensure_loaded('learned.pl').
+:- ensure_loaded('policy.pl').

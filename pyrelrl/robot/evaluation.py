@@ -1,0 +1,197 @@
+"""Evaluation of a robot policy: every task of its kind on a map, driven by the greedy policy
+in discrete or continuous (LWR) mode, scored by :func:`pyrelrl.robot.run.run_task` (path
+error against the planner expert's driven path for the same task, proximity penalty, time).
+
+Run ``j`` of an evaluation drives the kind's task ``ids[j % len(ids)]`` (task index ``i``)
+with sensor-noise seed ``i + 1000 * (seed + j // len(ids))``: one lap over the tasks with
+seed 0 is the chapter's experiment (noise seed = task index).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from pyrelrl.errors import ConfigError
+from pyrelrl.learn import LWRDatabase, Policy
+from pyrelrl.progress import Progress
+from pyrelrl.robot.experts import make_driver
+from pyrelrl.robot.lwr import lwr_key
+from pyrelrl.robot.maps import RobotMap
+from pyrelrl.robot.observation import Observation
+from pyrelrl.robot.places import default_classifier
+from pyrelrl.robot.planner import GridPlanner
+from pyrelrl.robot.route import RouteTracker, observe, route_action
+from pyrelrl.robot.run import RunResult, run_task
+from pyrelrl.robot.state import task_kind
+from pyrelrl.robot.world import DISCRETE_COMMANDS, World
+
+MODES = ("discrete", "continuous")
+LAP_SEEDS = 1000
+
+
+class PolicyController:
+    """The greedy policy as a controller for :func:`run_task`.
+
+    Each decision: state term -> :meth:`Policy.act` (r-state, offered r-actions, the one
+    greedy rule) -> discrete command, or (``continuous``) the LWR over the registers of the
+    same r-state and action, falling back to the discrete command without a register. The
+    scripted teacher answers where no r-action applies (counted in ``counts["teacher"]``).
+    """
+
+    def __init__(
+        self,
+        policy: Policy,
+        robot_map: RobotMap,
+        mode: str,
+        *,
+        lwr: LWRDatabase | None = None,
+        seed: int = 0,
+    ):
+        if mode not in MODES:
+            raise ValueError(f"mode must be discrete or continuous, not {mode!r}")
+        if mode == "continuous" and lwr is None:
+            raise ValueError("the continuous mode needs the policy's LWR registers (lwr.json)")
+        self.policy, self.mode, self.lwr = policy, mode, lwr
+        self.kind = policy.kinds[0]
+        self.planner = GridPlanner(robot_map)
+        self.rng = np.random.default_rng(seed)
+        self.tracker: RouteTracker | None = None
+        self.counts: Counter[str] = Counter()
+
+    def __call__(self, obs: Observation) -> tuple[float, float]:
+        if obs.step == 0 or self.tracker is None:
+            self.tracker = RouteTracker(obs.task, self.planner)
+        snap, term = observe(obs, self.tracker)
+        decision = self.policy.act(self.kind, term, self.rng)
+        if decision.action is None:
+            self.counts["teacher"] += 1
+            action = route_action(snap)
+        else:
+            action = str(decision.action)
+        self.counts["decisions"] += 1
+        if self.mode == "continuous" and self.lwr is not None:
+            cmd = self.lwr.predict(lwr_key(decision.rstate, action), snap.lwr_features())
+            if cmd is not None:
+                self.counts["lwr"] += 1
+                return float(cmd[0]), float(cmd[1])
+            self.counts["fallback"] += 1
+        return DISCRETE_COMMANDS[action]
+
+
+def kind_tasks(robot_map: RobotMap, kind: str, only: Sequence[int] | None = None) -> list[int]:
+    """Indices of the map's tasks of ``kind``'s task kind (those in ``only``, if given)."""
+    tk = task_kind(kind)
+    ids = [i for i, task in enumerate(robot_map.tasks) if task.kind == tk]
+    return ids if not only else [i for i in ids if i in only]
+
+
+def expert_runs(
+    robot_map: RobotMap, kind: str, tasks: Sequence[int] | None = None
+) -> dict[int, RunResult]:
+    """The planner expert's run of every task of ``kind`` (or of those in ``tasks``): the
+    reference paths."""
+    world = World(robot_map)
+    planner = GridPlanner(robot_map)
+    out = {}
+    for i in kind_tasks(robot_map, kind, tasks):
+        ctl = make_driver("planner", robot_map, robot_map.tasks[i], 0, planner)
+        out[i] = run_task(world, robot_map.tasks[i], ctl, seed=0)
+    return out
+
+
+def task_row(i: int, res: RunResult, counts: Counter[str] | None = None) -> dict[str, Any]:
+    """The figures of one run of task ``i``."""
+    row = {
+        "task": i,
+        "success": bool(res.success),
+        "reason": res.reason,
+        "path_error": None if res.path_error is None else round(float(res.path_error), 6),
+        "proximity_penalty": float(res.penalty),
+        "time_s": round(float(res.time_s), 2),
+        "hits": res.hits,
+    }
+    if counts is not None:
+        row.update({k: int(v) for k, v in counts.items()})
+    return row
+
+
+def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Runs, success rate and the means of the rows' figures."""
+
+    def mean(key: str) -> float | None:
+        vals = [r[key] for r in rows if r.get(key) is not None]
+        return float(np.mean(vals)) if vals else None
+
+    return {
+        "runs": len(rows),
+        "success_rate": float(np.mean([r["success"] for r in rows])) if rows else 0.0,
+        "path_error": mean("path_error"),
+        "proximity_penalty": mean("proximity_penalty"),
+        "time_s": mean("time_s"),
+        "hits": mean("hits"),
+    }
+
+
+def evaluate_policy(
+    policy: Policy,
+    robot_map: RobotMap,
+    mode: str,
+    *,
+    lwr: LWRDatabase | None = None,
+    tasks: Sequence[int] | None = None,
+    runs: int | None = None,
+    seed: int = 0,
+    experts: dict[int, RunResult] | None = None,
+    max_steps: int = 1500,
+    keep_paths: bool = False,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """``runs`` runs (default: one per task) of the policy on the map's tasks of its kind
+    (those in ``tasks``), seeded as the module docstring says; figures per run and averaged.
+    With ``keep_paths`` the driven paths go in ``paths`` (one per run)."""
+    kind = policy.kinds[0]
+    ids = kind_tasks(robot_map, kind, tasks)
+    if not ids:
+        which = f" among tasks {list(tasks)}" if tasks else ""
+        raise ConfigError(
+            f"no {task_kind(kind)} task{which} in map {robot_map.name}", robot_map.path
+        )
+    experts = experts if experts is not None else expert_runs(robot_map, kind, ids)
+    world = World(robot_map)
+    clf = default_classifier()
+    n = len(ids) if runs is None else runs
+    rows, paths = [], []
+    bar = Progress(n, f"evaluating robot {kind} {mode} on {robot_map.name}", enabled=progress)
+    for j in range(n):
+        i = ids[j % len(ids)]
+        noise = i + LAP_SEEDS * (seed + j // len(ids))
+        ctl = PolicyController(policy, robot_map, mode, lwr=lwr, seed=noise)
+        ref = experts[i].path if i in experts else None
+        res = run_task(
+            world,
+            robot_map.tasks[i],
+            ctl,
+            seed=noise,
+            max_steps=max_steps,
+            place_classifier=clf,
+            reference=ref,
+        )
+        rows.append(task_row(i, res, ctl.counts))
+        if keep_paths:
+            paths.append(res.path.tolist())
+        bar.update(1)
+    bar.close()
+    out = {
+        "map": robot_map.name,
+        "task": task_kind(kind),
+        "mode": mode,
+        **summary(rows),
+        "per_task": rows,
+    }
+    if keep_paths:
+        out["paths"] = paths
+    return out

@@ -1,0 +1,110 @@
+"""The one pipeline on the template domain (examples/gridworld): the run folder, exact resume,
+refusal of another configuration, the exported policy in Python and in plain swipl."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from examples.gridworld.gridworld import SPEC, GridEnv
+from pyrelrl import registry
+from pyrelrl.engine import Term
+from pyrelrl.errors import CheckpointError
+from pyrelrl.learn import Policy, evaluate
+from pyrelrl.learn.config import load_config, parse_override
+from pyrelrl.learn.pipeline import run
+from pyrelrl.learn.runs import RunFolder
+
+CONFIG = Path(__file__).resolve().parent.parent / "examples" / "gridworld" / "train.toml"
+OUTPUTS = ("qtable.json", "learned.pl", "policy.pl", "metrics.jsonl", "evaluations.jsonl")
+
+
+@pytest.fixture(autouse=True)
+def gridworld_registered():
+    registry.register(SPEC)
+    yield
+    registry.unregister(SPEC.name)
+
+
+def config(*overrides: str):
+    return load_config(CONFIG, lambda _n: SPEC.schema(), [parse_override(o) for o in overrides])
+
+
+def files(folder: Path) -> dict[str, str]:
+    return {name: (folder / name).read_text(encoding="utf-8") for name in OUTPUTS}
+
+
+def test_a_run_writes_the_run_folder_and_a_working_policy(prolog, tmp_path):
+    out = tmp_path / "run"
+    summary = run(SPEC, config(), out, prolog=prolog, progress=False)
+    for name in (*OUTPUTS, "config.toml", "policy.json", "load.pl", "checkpoints/checkpoint.json"):
+        assert (out / name).is_file(), name
+    rows = [json.loads(line) for line in (out / "metrics.jsonl").read_text().splitlines()]
+    assert [r["episode"] for r in rows] == list(range(300))
+    evals = RunFolder(out).evaluations()
+    assert [e["after_episodes"] for e in evals] == [0, 100, 200, 300]
+    meta = json.loads((out / "policy.json").read_text())
+    assert meta["format"] == 2 and meta["domain"] == "gridworld" and meta["kinds"] == ["nav"]
+    assert meta["config_sha256"] == config().digest()
+    assert meta["oracle_in_learner"] is False
+    assert summary.prepare["cloning"]["induced"]["nav"] > 0
+    # The policy is good: it reaches the goal from every start of a fresh sample.
+    summary.policy.close()
+    with Policy.load(out, prolog=prolog) as policy:
+        ev = evaluate(GridEnv(6), policy, episodes=50, seed=9)
+    assert ev.mean("success") == 1.0
+
+
+def test_stop_and_resume_equals_the_uninterrupted_run(prolog, tmp_path):
+    whole, broken = tmp_path / "whole", tmp_path / "broken"
+    run(SPEC, config(), whole, prolog=prolog, progress=False).policy.close()
+    cfg = config("training.checkpoint_every=30")
+    run(SPEC, cfg, broken, prolog=prolog, progress=False, stop_at=130).policy.close()
+    assert len((broken / "metrics.jsonl").read_text().splitlines()) == 130
+    # A kill after the checkpoint at 120 left rows 120..129 behind: the resume drops them.
+    summary = run(SPEC, cfg, broken, prolog=prolog, progress=False, resume=True)
+    summary.policy.close()
+    assert summary.training["resumed_from"] == 130
+    assert files(broken) == files(whole)
+
+
+def test_resume_under_another_configuration_is_refused_naming_the_keys(prolog, tmp_path):
+    out = tmp_path / "run"
+    run(SPEC, config(), out, prolog=prolog, progress=False, stop_at=10).policy.close()
+    other = config("learning.alpha=0.2", "training.episodes=301")
+    with pytest.raises(CheckpointError, match=r"differing keys: learning.alpha, training.episodes"):
+        run(SPEC, other, out, prolog=prolog, progress=False, resume=True)
+    # Only the checkpoint interval changed: that resumes.
+    same = config("training.checkpoint_every=7")
+    run(SPEC, same, out, prolog=prolog, progress=False, resume=True).policy.close()
+
+
+def test_python_and_prolog_make_the_same_greedy_choice(prolog, tmp_path):
+    out = tmp_path / "run"
+    run(SPEC, config(), out, prolog=prolog, progress=False).policy.close()
+    states = SPEC.sample_states("nav", 200, 5)
+    with Policy.load(out, prolog=prolog) as policy:
+        rng = np.random.default_rng(0)
+        mine = [policy.act("nav", s, rng).id for s in states]
+    load = out / "load.pl"
+    goals = ",".join(
+        f"(relrl:best_action(grid, nav, {_text(s)}, Id{i}, _) -> write(Id{i}) ; write(none)), nl"
+        for i, s in enumerate(states)
+    )
+    res = subprocess.run(
+        ["swipl", "-q", "-g", goals, "-t", "halt", str(load)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    theirs = [None if x == "none" else int(x) for x in res.stdout.split()]
+    assert theirs == mine
+
+
+def _text(state: Term) -> str:
+    # The states are grid(X, Y, GX, GY, N) of small integers: safe to write as text here.
+    return f"grid({','.join(str(int(a)) for a in state.args)})"
