@@ -303,9 +303,12 @@ generation(M, g(G4, G5, GF, GP, GT)) :-
     predicate_generation(M, post_feature, 2, GP),
     predicate_generation(M, signature_test, 3, GT).
 
+% current_predicate/1 first: predicate_property/2 of an undefined predicate (a domain without
+% signature_test/3, say) runs the autoloader's search on every call.
 predicate_generation(M, Name, Arity, G) :-
-    functor(H, Name, Arity),
-    (   predicate_property(M:H, last_modified_generation(G0))
+    (   current_predicate(M:Name/Arity),
+        functor(H, Name, Arity),
+        predicate_property(M:H, last_modified_generation(G0))
     ->  G = G0
     ;   G = none
     ).
