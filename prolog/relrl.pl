@@ -20,7 +20,17 @@
             r_action_post/5,            % +Domain, +Kind, ?Id, ?Feature, ?Value
             r_action_general/4,         % +Domain, +Kind, ?Id, -General
             r_action_postcondition/5,   % +Domain, +Kind, ?Id, -General, -Post
-            check_domain/2              % +Domain, -Problems
+            check_domain/2,             % +Domain, -Problems
+            model_facts_text/3,         % +Domain, +Entries, -Text
+            model_file_facts/2,         % +File, -Facts
+            r_transition_probability/6, % +Domain, ?Kind, ?RState, ?Id, ?NextRState, -P
+            r_visits/5,                 % +Domain, ?Kind, ?RState, ?Id, -N
+            r_expected/5,               % +Domain, +Kind, +RState, +Id, -Expected
+            r_action_clauses/4,         % +Domain, +Kind, +Id, -Clauses
+            r_action_text/4,            % +Domain, +Kind, +Id, -Text
+            r_action_files/4,           % +Domain, +Kind, +Id, -Files
+            terms_text/2,               % +Terms, -Text
+            explain/4                   % +Domain, +Kind, +State, -Explanation
           ]).
 
 /** <module> Domain-independent relational reinforcement learning
@@ -77,7 +87,8 @@ state relrl computes every legal move with its signature and looks each move up 
 :- use_module(library(lists),
               [max_list/2, member/2, append/2, append/3, reverse/2, max_member/2, nth1/3]).
 :- use_module(library(ordsets), [ord_subset/2]).
-:- use_module(library(pairs), [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3]).
+:- use_module(library(pairs),
+              [group_pairs_by_key/2, pairs_keys/2, pairs_keys_values/3, pairs_values/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 
 %!  rstate(+Domain, +Kind, +State, -RState) is det.
@@ -955,3 +966,184 @@ domain_problem(M, not_dynamic(r_action/N)) :-
     functor(H, r_action, N),
     \+ ( predicate_property(M:H, dynamic),
          predicate_property(M:H, multifile) ).
+
+
+                 /*******************************
+                 *   THE ESTIMATED R-MDP        *
+                 *******************************/
+
+%   A policy or run folder may hold model.pl (written by pyrelrl.learn.modelfile, consulted
+%   by load.pl when present): counts in the domain module of
+%
+%     r_transition(Kind, RState, Id, NextRState, Count)   Id taken in RState, next RState2
+%     r_reward(Kind, RState, Id, Sum, Count)              rewards observed for the pair
+%     r_offered(Kind, RState, Ids)                        the ids on offer in some instance
+%
+%   An episode ends in an r-state of its own, [terminal(Outcome)] (e.g. terminal(mate),
+%   terminal(no_action)). The predicates below read whichever model is loaded.
+
+%!  model_facts_text(+Domain, +Entries, -Text) is det.
+%
+%   Entries is a list of r_transition/5, r_reward/5 and r_offered/3 terms; Text is the
+%   consultable file that defines them as facts of Domain.
+
+model_facts_text(M, Entries, Text) :-
+    with_output_to(string(Text),
+                   ( format(":- dynamic ~q:r_transition/5, ~q:r_reward/5, ~q:r_offered/3.~n",
+                            [M, M, M]),
+                     format(":- multifile ~q:r_transition/5, ~q:r_reward/5, ~q:r_offered/3.~n~n",
+                            [M, M, M]),
+                     forall(member(E, Entries), portray_clause(M:E))
+                   )).
+
+%!  model_file_facts(+File, -Facts) is det.
+%
+%   The r_transition/5, r_reward/5 and r_offered/3 facts of a model.pl file, in file order
+%   and without their module qualifier, read without consulting the file.
+
+model_file_facts(File, Facts) :-
+    setup_call_cleanup(open(File, read, In),
+                       read_model_terms(In, Facts),
+                       close(In)).
+
+read_model_terms(In, Facts) :-
+    read_term(In, T, []),
+    (   T == end_of_file
+    ->  Facts = []
+    ;   model_fact(T, F)
+    ->  Facts = [F|Rest],
+        read_model_terms(In, Rest)
+    ;   read_model_terms(In, Facts)
+    ).
+
+model_fact(_:F, F) :- !,
+    model_fact_(F).
+model_fact(F, F) :-
+    model_fact_(F).
+
+model_fact_(F) :-
+    compound(F),
+    functor(F, N, A),
+    memberchk(N/A, [r_transition/5, r_reward/5, r_offered/3]).
+
+%!  r_transition_probability(+Domain, ?Kind, ?RState, ?Id, ?NextRState, -P) is nondet.
+%
+%   P is the estimated probability (chapter Definition 3) that r-action Id taken in RState
+%   leads to NextRState: its count over the pair's visits in the loaded model. Fails when
+%   no model is loaded or the pair was never taken.
+
+r_transition_probability(M, K, RS, Id, RS2, P) :-
+    current_predicate(M:r_transition/5),
+    M:r_transition(K, RS, Id, RS2, C),
+    r_visits(M, K, RS, Id, N),
+    N > 0,
+    P is C / N.
+
+%!  r_visits(+Domain, ?Kind, ?RState, ?Id, -N) is nondet.
+%
+%   N is how often the model saw r-action Id taken in RState.
+
+r_visits(M, K, RS, Id, N) :-
+    current_predicate(M:r_reward/5),
+    M:r_reward(K, RS, Id, _, N).
+
+%!  r_expected(+Domain, +Kind, +RState, +Id, -Expected) is det.
+%
+%   Expected is the list of P-NextRState the model gives r-action Id in RState, most
+%   probable first ([] when the pair was never taken or no model is loaded).
+
+r_expected(M, K, RS, Id, Expected) :-
+    findall(P-RS2, r_transition_probability(M, K, RS, Id, RS2, P), Pairs),
+    sort(1, @>=, Pairs, Expected).
+
+%!  r_action_clauses(+Domain, +Kind, +Id, -Clauses) is det.
+%
+%   The clauses (Head :- Body) of r-action Id of Kind, with or without postconditions.
+
+r_action_clauses(M, K, Id, Clauses) :-
+    findall((H :- B),
+            ( member(N, [4, 5]),
+              current_predicate(M:r_action/N),
+              functor(H, r_action, N),
+              arg(1, H, Id),
+              arg(2, H, K),
+              clause(M:H, B)
+            ),
+            Clauses).
+
+%!  r_action_text(+Domain, +Kind, +Id, -Text) is det.
+%
+%   Text is r-action Id's clauses, pretty-printed by portray_clause/1.
+
+r_action_text(M, K, Id, Text) :-
+    r_action_clauses(M, K, Id, Clauses),
+    with_output_to(string(Text), forall(member(C, Clauses), portray_clause(C))).
+
+%!  r_action_files(+Domain, +Kind, +Id, -Files) is det.
+%
+%   The sorted files the clauses of r-action Id of Kind were loaded from ([] for clauses
+%   asserted at run time).
+
+r_action_files(M, K, Id, Files) :-
+    findall(F,
+            ( member(N, [4, 5]),
+              current_predicate(M:r_action/N),
+              functor(H, r_action, N),
+              arg(1, H, Id),
+              arg(2, H, K),
+              clause(M:H, _, Ref),
+              clause_property(Ref, file(F))
+            ),
+            Fs),
+    sort(Fs, Files).
+
+%!  terms_text(+Terms, -Text) is det.
+%
+%   Text is every term of Terms as a clause written by portray_clause/1 (consultable).
+
+terms_text(Terms, Text) :-
+    with_output_to(string(Text), forall(member(T, Terms), portray_clause(T))).
+
+%!  explain(+Domain, +Kind, +State, -Explanation) is det.
+%
+%   Why the loaded policy takes its r-action in State. Explanation is
+%   why(RState, Chosen, Alternatives, Expected, Clauses): Chosen is the id best_action/5
+%   picks (none when nothing is on offer); Alternatives are the offered r-actions, best
+%   first, as alt(Id, Q, Visits, Instances) with Q as best_action/5 values the pair, Visits
+%   how often the model saw it taken (0 without a model) and Instances its ground actions
+%   in State; Expected is r_expected/5 of the chosen r-action; Clauses are its clauses.
+
+explain(M, K, S, why(RS, Chosen, Alternatives, Expected, Clauses)) :-
+    rstate_and_actions(M, K, S, RS, App0),
+    last_resorts(M, Last),
+    without_last_resorts(Last, App0, App),
+    (   best_scored(M, K, RS, App, Id, _)
+    ->  Chosen = Id,
+        r_expected(M, K, RS, Id, Expected),
+        r_action_clauses(M, K, Id, Clauses)
+    ;   Chosen = none,
+        Expected = [],
+        Clauses = []
+    ),
+    findall(k(NQ, I)-alt(I, Q, N, As),
+            ( member(I-As, App),
+              q_value(M, K, RS, I, Q),
+              NQ is -Q,
+              (   r_visits(M, K, RS, I, N0)
+              ->  N = N0
+              ;   N = 0
+              )
+            ),
+            Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Alternatives).
+
+%   The Q-value best_scored/6 gives a pair: its q/3 fact, else its kind's q_default/2,
+%   else -1.0e300.
+q_value(M, K, RS, I, Q) :-
+    (   current_predicate(M:q/3), M:q(RS, I, Q0)
+    ->  Q = Q0
+    ;   current_predicate(M:q_default/2), M:q_default(K, D0)
+    ->  Q = D0
+    ;   Q = -1.0e300
+    ).

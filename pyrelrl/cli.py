@@ -3,10 +3,21 @@
 from __future__ import annotations
 
 import argparse
+import importlib.metadata
 import sys
 from collections.abc import Sequence
 
 from pyrelrl.errors import PyrelrlError
+
+
+def version() -> str:
+    """The installed distribution's version (the source tree's when it is not installed)."""
+    try:
+        return importlib.metadata.version("pyrelrl")
+    except importlib.metadata.PackageNotFoundError:
+        from pyrelrl import __version__
+
+        return __version__
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -17,6 +28,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Relational reinforcement learning with r-states and r-actions in Prolog.",
         epilog="registered domains: " + ", ".join(registry.names()) + " (pyrelrl domains)",
     )
+    parser.add_argument("--version", action="version", version=f"pyrelrl {version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     core_cli.register(sub)
     for name in registry.names():

@@ -1,4 +1,6 @@
-"""Domain-independent commands: ``domains``, ``train``, ``eval``, ``check`` and ``demo``.
+"""Domain-independent commands: ``domains``, ``train``, ``eval``, ``check``, ``demo``,
+``repl`` (:mod:`pyrelrl.repl`), ``plot`` (:mod:`pyrelrl.plots`), and ``explain`` / ``model``
+(registered from :mod:`pyrelrl.explain_cli`).
 
 Each works for every registered domain (see :mod:`pyrelrl.registry`); the domains' own
 command groups (``pyrelrl krk ...``) come from their registry entries.
@@ -51,6 +53,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_set_option(tr)
     tr.add_argument("--resume", action="store_true", help="continue the newest checkpoint")
     tr.add_argument("--quiet", action="store_true", help="no progress bars")
+    tr.add_argument(
+        "--tensorboard",
+        type=Path,
+        metavar="DIR",
+        help="also log every metrics row to TensorBoard event files in DIR (extra: tensorboard)",
+    )
     tr.set_defaults(func=cmd_train)
 
     ev = sub.add_parser("eval", help="greedy evaluation of a policy folder")
@@ -103,6 +111,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     check.add_argument("--backend", choices=["janus", "pyswip"], default=None)
     check.set_defaults(func=cmd_check)
 
+    from pyrelrl import plots, repl
+
+    repl.register(sub)
+    plots.register(sub)
+    register_explain(sub)
+
+
+def register_explain(sub: argparse._SubParsersAction) -> None:
+    """``pyrelrl explain`` and ``pyrelrl model`` (:mod:`pyrelrl.explain_cli`)."""
+    from pyrelrl import explain_cli
+
+    explain_cli.register(sub)
+
 
 def cmd_domains(args: argparse.Namespace) -> int:
     for name in registry.names():
@@ -140,9 +161,23 @@ def cmd_train(args: argparse.Namespace) -> int:
     from pyrelrl.learn.pipeline import run
 
     config = _load_config(args.domain, args.config, args.overrides)
-    summary = run(
-        registry.get(config.domain), config, args.out, resume=args.resume, progress=not args.quiet
-    )
+    log = None
+    if args.tensorboard is not None:
+        from pyrelrl.tensorboard_log import TensorboardLog
+
+        log = TensorboardLog(args.tensorboard)
+    try:
+        summary = run(
+            registry.get(config.domain),
+            config,
+            args.out,
+            resume=args.resume,
+            progress=not args.quiet,
+            on_row=log,
+        )
+    finally:
+        if log is not None:
+            log.close()
     t = summary.training
     policy = summary.policy
     assert policy is not None

@@ -1,19 +1,32 @@
-"""Where the shipped Prolog library and domains live, in a checkout and in an installed wheel."""
+"""Where the shipped Prolog library and domains live, in a checkout and in an installed wheel.
+
+A wheel carries the repository's top-level ``prolog/`` and ``domains/`` as the package data
+``pyrelrl/_data/{prolog,domains}``, found through :mod:`importlib.resources`; in a checkout
+(an editable install, or the source tree on ``sys.path``) they sit beside the package.
+"""
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
-_PACKAGE = Path(__file__).resolve().parent
+
+def _package_root() -> Path:
+    root = resources.files("pyrelrl")
+    if not isinstance(root, Path):
+        # Prolog consults files by name: the data must be real files, not zip members.
+        raise FileNotFoundError(f"pyrelrl is installed as {root!r}: install it unpacked")
+    return root
 
 
 def _data_dir(name: str) -> Path:
-    # In a checkout (editable install) the folders sit beside the package; a wheel carries them
-    # inside it as pyrelrl/_data/<name>.
-    for candidate in (_PACKAGE.parent / name, _PACKAGE / "_data" / name):
+    package = _package_root()
+    # The wheel's data first: beside an installed package, site-packages/<name> could be
+    # anybody's folder.
+    for candidate in (package / "_data" / name, package.parent / name):
         if candidate.is_dir():
             return candidate
-    raise FileNotFoundError(f"pyrelrl's {name}/ folder is missing from {_PACKAGE}")
+    raise FileNotFoundError(f"pyrelrl's {name}/ folder is missing from {package}")
 
 
 def prolog_dir() -> Path:
@@ -22,7 +35,7 @@ def prolog_dir() -> Path:
 
 
 def domains_dir() -> Path:
-    """The folder of the shipped domains (``krk``, ``flight``, ``robot``)."""
+    """The folder of the shipped domains (``krk``, ``flight``, ``robot``, ``blocks``)."""
     return _data_dir("domains")
 
 

@@ -19,6 +19,7 @@ import importlib
 import importlib.metadata
 import importlib.util
 import os
+import re
 import sys
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -87,6 +88,18 @@ class DomainSpec:
         path = self.folder() / "policies" / "default"
         return path if (path / "policy.json").is_file() else None
 
+    def example_queries(self) -> list[str]:
+        """Three goals ``pyrelrl repl`` prints for the SWI-Prolog toplevel, where relrl, the
+        rules and (with ``--policy``) a policy are loaded. The default asks about the
+        declarations; a domain gives queries on a state term of its own (rstate/4,
+        applicable/4, best_action/5 with its default policy's kinds)."""
+        module = rules_module(self.rules()) or self.name
+        return [
+            f"relrl:check_domain({module}, Problems).",
+            f"{module}:feature(Kind, Feature).",
+            f"relrl:r_action_ids({module}, Kind, Ids).",
+        ]
+
     def make_domain(
         self, *, prolog: Prolog | None = None, learned: Path | None = None, cache_size: int = 0
     ) -> Domain:
@@ -143,6 +156,15 @@ class DomainSpec:
         )
         return ev.summary()
 
+    def terminal_outcome(self, info: Mapping[str, Any]) -> str:
+        """The name of how an episode ended, from its final info: the estimated r-MDP's
+        outcome r-state ``[terminal(Name)]``. By default a string ``outcome`` or ``reason``
+        field, ``crash``, ``goal`` (``success``) or ``end`` (see
+        :func:`pyrelrl.learn.model.outcome_name`)."""
+        from pyrelrl.learn.model import outcome_name
+
+        return outcome_name(info)
+
     def finish(self, ctx: RunContext) -> dict[str, Any]:
         """Domain artefacts written beside the exported policy (plots, LWR registers);
         returns what goes into ``policy.json``."""
@@ -155,6 +177,18 @@ class DomainSpec:
         """This domain's part of ``make demo`` (a few minutes at most), printing a table of
         ours beside the chapter's figures; None when the domain takes no part."""
         return None
+
+
+_MODULE_DECLARATION = re.compile(r"^:-\s*module\(\s*([a-z][A-Za-z0-9_]*)\s*,", re.MULTILINE)
+
+
+def rules_module(rules: Path) -> str | None:
+    """The module a rules file declares (a plain atom), read without loading it."""
+    try:
+        found = _MODULE_DECLARATION.search(rules.read_text(encoding="utf-8"))
+    except OSError:
+        return None
+    return found.group(1) if found else None
 
 
 _specs: dict[str, DomainSpec] = {}

@@ -11,27 +11,15 @@ import numpy as np
 import pytest
 
 from examples.gridworld.gridworld import SPEC, GridEnv
-from pyrelrl import registry
 from pyrelrl.engine import Term
 from pyrelrl.errors import CheckpointError
 from pyrelrl.learn import Policy, evaluate
-from pyrelrl.learn.config import load_config, parse_override
 from pyrelrl.learn.pipeline import run
 from pyrelrl.learn.runs import RunFolder
+from tests.gridworld_support import grid_config as config
+from tests.gridworld_support import gridworld_registered  # noqa: F401 (autouse fixture)
 
-CONFIG = Path(__file__).resolve().parent.parent / "examples" / "gridworld" / "train.toml"
 OUTPUTS = ("qtable.json", "learned.pl", "policy.pl", "metrics.jsonl", "evaluations.jsonl")
-
-
-@pytest.fixture(autouse=True)
-def gridworld_registered():
-    registry.register(SPEC)
-    yield
-    registry.unregister(SPEC.name)
-
-
-def config(*overrides: str):
-    return load_config(CONFIG, lambda _n: SPEC.schema(), [parse_override(o) for o in overrides])
 
 
 def files(folder: Path) -> dict[str, str]:

@@ -23,7 +23,7 @@ This file holds knowledge only: the r-actions come from cloning the scripted exp
 */
 
 :- use_module(library(apply), [exclude/3]).
-:- use_module(library(lists), [append/3, nth1/3]).
+:- use_module(library(lists), [append/3, member/2, nth1/3]).
 
 % Induced and hand-written r-actions are added to these from other files.
 :- dynamic r_action/4, r_action/5.
@@ -53,6 +53,15 @@ post_feature(stack, cover).
 %   it names.
 
 generalize(stack, move(_, _), move(_, _)).
+
+%!  feature_value(?Name, ?Value) is nondet.
+%
+%   The values a feature can take (the r-state vocabulary of the Gymnasium view,
+%   pyrelrl/envs/gym.py).
+
+feature_value(tower, V) :- member(V, [empty, started]).
+feature_value(next, V) :- member(V, [clear, covered, none]).
+feature_value(target, V) :- member(V, [clear, covered]).
 
 %!  tower(+State, -Started) is det.
 %

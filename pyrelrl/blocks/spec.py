@@ -79,6 +79,16 @@ class BlocksSpec(DomainSpec):
     sections = {"environment": Environment, "demonstrations": Experts, "transfer": Transfer}
     success_key = "success"
 
+    def example_queries(self) -> list[str]:
+        """Four blocks, 2 on 1 and 4 on 3: the r-state, the r-actions on offer with their
+        moves, and the policy's choice."""
+        s = "S = blocks([table, 1, table, 3])"
+        return [
+            f"{s}, relrl:rstate(blocks, stack, S, RS).",
+            f"{s}, relrl:applicable(blocks, stack, S, Actions).",
+            f"{s}, relrl:best_action(blocks, stack, S, Id, Moves).",
+        ]
+
     def make_env(self, config: RunConfig) -> BlocksEnv:
         return env_for(config)
 

@@ -30,14 +30,20 @@ import sys
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass, fields
 
-import jsbsim
 import numpy as np
 
 from pyrelrl.errors import ConfigError
+from pyrelrl.extras import lazy
 from pyrelrl.flight.mission import Start
 
-# The package __init__ has set JSBSIM_DEBUG=0 before this import; debug_lvl covers the rest.
-jsbsim.FGJSBBase().debug_lvl = 0
+
+def _quiet(module: object) -> None:
+    # The package __init__ has set JSBSIM_DEBUG=0 before the import; debug_lvl covers the rest.
+    module.FGJSBBase().debug_lvl = 0  # type: ignore[attr-defined]
+
+
+# jsbsim is the flight extra: imported when the first aircraft is built (pyrelrl.extras).
+jsbsim = lazy("jsbsim", "the flight domain", _quiet)
 
 AILERON_GAIN = 2.0
 ELEVATOR_GAIN = 0.5

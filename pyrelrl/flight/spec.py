@@ -59,6 +59,17 @@ class FlightSpec(DomainSpec):
         path = self.folder() / "policies" / DEFAULT_POLICY
         return path if (path / "policy.json").is_file() else None
 
+    def example_queries(self) -> list[str]:
+        """A state of a scripted flight (``flight(Dist, Elev, Orient, Roll, RollTrend,
+        BankErr, ElevTrend)``, feet and degrees) seen by the compact controllers of the
+        default policy: the aileron r-state, the elevator's r-actions, the aileron's choice."""
+        s = "S = flight(5787.1, -0.18, -5.34, -12.1, 0.06, -1.46, -0.09)"
+        return [
+            f"{s}, relrl:rstate(flight, al_c, S, RS).",
+            f"{s}, relrl:applicable(flight, el_c, S, Actions).",
+            f"{s}, relrl:best_action(flight, al_c, S, Id, Moves).",
+        ]
+
     def make_env(self, config: RunConfig) -> FlightEnv:
         check(config)
         env = environment(config)

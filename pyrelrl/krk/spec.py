@@ -45,6 +45,16 @@ class KRKSpec(DomainSpec):
     ) -> Domain:
         return krk_domain(prolog=prolog, learned=learned, cache_size=cache_size or CACHE_SIZE)
 
+    def example_queries(self) -> list[str]:
+        """Ke6 Ra1 / ke8 (0-based squares, white to move): the r-state, the r-actions on
+        offer with their moves, and the policy's choice."""
+        s = "S = krk(8, sq(4,5), sq(0,0), sq(4,7))"
+        return [
+            f"{s}, relrl:rstate(krk, krk, S, RS).",
+            f"{s}, relrl:applicable(krk, krk, S, Actions).",
+            f"{s}, relrl:best_action(krk, krk, S, Id, Moves).",
+        ]
+
     def make_env(self, config: RunConfig) -> KRKEnv:
         env: Environment = config.section("environment")
         return KRKEnv(

@@ -54,6 +54,10 @@ class RActionsConfig:
     max_exploration_episodes: int = field(default=200, metadata={"min": 0})
 
 
+MODEL_BASED = ("value_iteration", "dyna", "prioritized_sweeping")
+"""The ``[learning] algorithm`` values that plan on the estimated r-MDP."""
+
+
 @dataclass(frozen=True)
 class LearningConfig:
     """The learner of every kind (``[agents.<kind>]`` overrides any of it per kind).
@@ -62,7 +66,12 @@ class LearningConfig:
     power 0 keeps them constant (the chapter), 1 decays linearly, 2 quadratically.
     """
 
-    algorithm: str = field(default="q", metadata={"choices": ("q", "sarsa", "qlambda")})
+    algorithm: str = field(
+        default="q", metadata={"choices": ("q", "sarsa", "qlambda", *MODEL_BASED)}
+    )
+    """``q``, ``sarsa``, ``qlambda``; or model-based (``value_iteration``, ``dyna``,
+    ``prioritized_sweeping``: rQ-learning that plans on the estimated r-MDP between episodes,
+    see ``[planning]`` and :mod:`pyrelrl.learn.modelbased`)."""
     alpha: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
     alpha_floor: float = field(default=0.0, metadata={"min": 0.0, "max": 1.0})
     alpha_power: float = field(default=0.0, metadata={"min": 0.0})
@@ -97,6 +106,36 @@ class TrainingConfig:
 
 
 @dataclass(frozen=True)
+class PlanningConfig:
+    """The model-based algorithms' keys (``[learning] algorithm`` in MODEL_BASED). Left out
+    of ``config.toml`` and of the digest while every key has its default and no kind plans,
+    so that configurations written before it existed keep their digests."""
+
+    demonstrations: bool = True
+    """The model starts from the experts' traces (counted as the pipeline reads them)."""
+    updates: int = field(default=100, metadata={"min": 0})
+    """dyna, prioritized_sweeping: backups after every episode."""
+    initial_updates: int = field(default=1000, metadata={"min": 0})
+    """dyna, prioritized_sweeping: backups on the traces' model before the first episode
+    (value_iteration solves it)."""
+    alpha: float = field(default=1.0, metadata={"min": 0.0, "max": 1.0})
+    """Step of a planning backup towards its expected target (1: the backup itself)."""
+    theta: float = field(default=1e-3, metadata={"min": 0.0})
+    """prioritized_sweeping: the smallest priority queued."""
+    solve_every: int = field(default=1, metadata={"min": 1})
+    """value_iteration: episodes between two solutions of the model."""
+    tolerance: float = field(default=1e-6, metadata={"min": 0.0})
+    """value_iteration: stop when no Q-value moves more than this in a sweep."""
+    max_sweeps: int = field(default=1000, metadata={"min": 1})
+    prior: float = field(default=0.0, metadata={"min": 0.0})
+    """Pseudo-visits of every pair towards ``q_init``: a backup of a pair taken n times is
+    ``(n * target + prior * q_init) / (n + prior)`` (0: the estimated model as it is)."""
+    unseen: str = field(default="q_init", metadata={"choices": ("q_init", "min")})
+    """Pairs on offer but never taken: keep the Q-table's value (``q_init``), or ``min``,
+    the lowest modelled value (trust the model: offline, from traces alone)."""
+
+
+@dataclass(frozen=True)
 class SeedingConfig:
     """How Q starts: a strategy by name with its own keys, then optional bonuses."""
 
@@ -112,6 +151,7 @@ _CORE = {
     "r_actions": RActionsConfig,
     "learning": LearningConfig,
     "training": TrainingConfig,
+    "planning": PlanningConfig,
 }
 _TOP = {"domain": str, "name": str, "description": str, "seed": int}
 
@@ -129,6 +169,7 @@ class RunConfig:
     learning: LearningConfig = LearningConfig()
     agents: dict[str, dict[str, Any]] = field(default_factory=dict)
     training: TrainingConfig = TrainingConfig()
+    planning: PlanningConfig = PlanningConfig()
     sections: dict[str, Any] = field(default_factory=dict)
     """The domain's own sections (e.g. ``environment``), each a dataclass instance."""
     path: Path | None = field(default=None, compare=False)
@@ -141,6 +182,11 @@ class RunConfig:
     def learning_for(self, kind: str) -> LearningConfig:
         """``[learning]`` with the ``[agents.<kind>]`` overrides applied."""
         return dataclasses.replace(self.learning, **self.agents.get(kind, {}))
+
+    def plans(self) -> bool:
+        """Whether some kind's algorithm plans on the estimated r-MDP (MODEL_BASED)."""
+        algorithms = [self.learning.algorithm, *(a.get("algorithm") for a in self.agents.values())]
+        return any(a in MODEL_BASED for a in algorithms)
 
     def resolve(self, ref: str) -> Path:
         """A path named in the config, relative to the config file's folder."""
@@ -163,6 +209,8 @@ class RunConfig:
         if self.agents:
             out["agents"] = to_table(self.agents)
         out["training"] = to_table(self.training)
+        if self.planning != PlanningConfig() or self.plans():
+            out["planning"] = to_table(self.planning)
         for name, section in self.sections.items():
             out[name] = to_table(section)
         return out

@@ -9,7 +9,9 @@
     policy.pl     q/3, q_default/2 and best_r_action/2 facts
     qtable.json   the Q-tables (exact values)
     load.pl       consults relrl, the rules, learned.pl, the extra rules and policy.pl in
-                  order: ``swipl load.pl`` and then ask ``relrl:best_action/5``
+                  order, then model.pl when the folder has one (the estimated r-MDP,
+                  :mod:`pyrelrl.learn.modelfile`): ``swipl load.pl`` and then ask
+                  ``relrl:best_action/5`` or ``relrl:explain/4``
 """
 
 from __future__ import annotations
@@ -42,7 +44,13 @@ GREEDY_RULE = (
     "is drawn uniformly"
 )
 
-__all__ = ["GREEDY_RULE", "export_policy", "load_tables", "policy_entries"]
+MODEL_LINE = (
+    ":- prolog_load_context(directory, Dir), directory_file_path(Dir, 'model.pl', F),\n"
+    "   ( exists_file(F) -> ensure_loaded(F) ; true ).\n"
+)
+"""The last directive of ``load.pl``: the folder's ``model.pl``, when it has one."""
+
+__all__ = ["GREEDY_RULE", "MODEL_LINE", "export_policy", "load_tables", "policy_entries"]
 
 
 def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
@@ -113,7 +121,8 @@ def export_policy(
         folder / LOAD_FILE,
         f"%  Loads this policy into a plain SWI-Prolog:  swipl {LOAD_FILE}\n"
         f"%  then e.g.  ?- relrl:best_action({domain.module}, Kind, State, Id, Moves).\n"
-        + "".join(f":- ensure_loaded({_atom(f)}).\n" for f in files),
+        + "".join(f":- ensure_loaded({_atom(f)}).\n" for f in files)
+        + MODEL_LINE,
     )
     if config is not None:
         atomic_write_text(folder / CONFIG_FILE, config.to_toml())

@@ -19,14 +19,17 @@ from pyrelrl.engine import Prolog
 from pyrelrl.errors import ConfigError
 from pyrelrl.learn.agents import Agent, make_agent
 from pyrelrl.learn.cloning import clone
-from pyrelrl.learn.config import RunConfig
+from pyrelrl.learn.config import MODEL_BASED, RunConfig
 from pyrelrl.learn.domain import Domain
+from pyrelrl.learn.estimate import add_demonstrations
 from pyrelrl.learn.exploration import explore
 from pyrelrl.learn.export import export_policy
 from pyrelrl.learn.loop import RelationalEnv
+from pyrelrl.learn.modelbased import Planner, PlanningAgent
+from pyrelrl.learn.modelfile import write_model
 from pyrelrl.learn.policy import Policy
 from pyrelrl.learn.qtable import QTable
-from pyrelrl.learn.runs import RunFolder
+from pyrelrl.learn.runs import RowListener, RunFolder
 from pyrelrl.learn.seeding import BUILTIN, Demonstrations, SeedingStrategy, add_post_bonus
 from pyrelrl.learn.train import Schedule, TrainResult, decay, train
 from pyrelrl.registry import DomainSpec
@@ -69,8 +72,13 @@ def make_strategy(spec: DomainSpec, config: RunConfig) -> SeedingStrategy | None
 
 
 def needs_demonstrations(spec: DomainSpec, config: RunConfig) -> bool:
-    """Cloning or a seeding strategy reads the experts' traces."""
-    return config.r_actions.source == "bc" or config.seeding.strategy != "none"
+    """Cloning, a seeding strategy or the model of a planning learner reads the experts'
+    traces."""
+    return (
+        config.r_actions.source == "bc"
+        or config.seeding.strategy != "none"
+        or (config.plans() and config.planning.demonstrations)
+    )
 
 
 def prepare(
@@ -137,14 +145,38 @@ def prepare(
 
 def make_agents(config: RunConfig, tables: dict[str, QTable]) -> dict[str, Agent]:
     """One learner per kind, from ``[learning]`` and its ``[agents.<kind>]`` overrides."""
-    agents = {}
+    agents: dict[str, Agent] = {}
     for kind, q in tables.items():
         lc = config.learning_for(kind)
         hyper = {"alpha": lc.alpha, "gamma": lc.gamma, "epsilon": lc.epsilon}
         if lc.algorithm == "qlambda":
             hyper["lam"] = lc.lam
-        agents[kind] = make_agent(lc.algorithm, q, **hyper)
+        if lc.algorithm in MODEL_BASED:
+            agents[kind] = PlanningAgent(q=q, alpha=lc.alpha, gamma=lc.gamma, epsilon=lc.epsilon)
+        else:
+            agents[kind] = make_agent(lc.algorithm, q, **hyper)
     return agents
+
+
+def make_planner(spec: DomainSpec, config: RunConfig, agents: dict[str, Agent]) -> Planner | None:
+    """The model and planning of the kinds whose algorithm is model-based (None if none)."""
+    algorithms = {
+        k: config.learning_for(k).algorithm
+        for k in agents
+        if config.learning_for(k).algorithm in MODEL_BASED
+    }
+    if not algorithms:
+        return None
+    planning = {k: a for k, a in agents.items() if k in algorithms}
+    assert all(isinstance(a, PlanningAgent) for a in planning.values())
+    return Planner(
+        planning,  # type: ignore[arg-type]
+        algorithms,
+        {k: config.learning_for(k).gamma for k in algorithms},
+        config.planning,
+        config.seed,
+        spec.terminal_outcome,
+    )
 
 
 def make_schedules(config: RunConfig, kinds: tuple[str, ...]) -> dict[str, Schedule]:
@@ -171,6 +203,7 @@ def run(
     prolog: Prolog | None = None,
     stop_at: int | None = None,
     cache_size: int = 0,
+    on_row: RowListener | None = None,
 ) -> RunSummary:
     """Train ``config`` into the run folder ``out`` and export the policy there.
 
@@ -179,12 +212,13 @@ def run(
     checkpoint is written right after it. ``stop_at`` stops after that episode, as an
     interruption would (the policy is still exported). The summary's ``policy`` is open on
     the domain module: close it (or use it in a ``with``) before another Domain is made.
+    ``on_row(file, row)`` sees every row appended to the run folder's metrics files.
     """
     if config.domain != spec.name:
         raise ConfigError(f"the configuration is for domain {config.domain!r}, not {spec.name!r}")
     out = Path(out)
     env = spec.make_env(config)  # the domain's own checks come before anything is written
-    folder = RunFolder(out, config)
+    folder = RunFolder(out, config, on_row=on_row)
     state = folder.begin(resume=resume)
     learned = folder.learned if state is not None else folder.fresh_learned()
     domain = spec.make_domain(prolog=prolog, learned=learned, cache_size=cache_size)
@@ -211,14 +245,21 @@ def _run(
     demos = None
     if state is None:
         tables, prep, demos = prepare(spec, config, domain, kinds, folder.folder, progress=progress)
-        extra = {"prepare": prep}
         agents = make_agents(config, tables)
-        folder.save(_snapshot(domain, agents, config.seed, extra))
+        planner = make_planner(spec, config, agents)
+        if planner is not None:
+            if demos is not None and config.planning.demonstrations:
+                skipped = add_demonstrations(domain, demos, list(planner.algorithms), planner.model)
+                prep["model_skipped"] = skipped
+            prep["planning"] = planner.start()
+        extra = {"prepare": prep}
+        folder.save(_snapshot(domain, agents, config.seed, extra, planner))
     else:
         for extra_rules in config.r_actions.extra:
             # Restored learned clauses come back with the extra rules consulted after them.
             domain.consult_extra(spec.folder() / extra_rules)
         agents = make_agents(config, {k: QTable(config.learning_for(k).q_init) for k in kinds})
+        planner = make_planner(spec, config, agents)
         extra = {}
     t = config.training
     teacher = spec.teacher(env, config) if t.teacher else None
@@ -257,6 +298,7 @@ def _run(
         label=f"training {spec.name} {config.name}",
         stop_at=stop_at,
         extra=extra,
+        hook=planner,
     )
     seconds = time.monotonic() - t0
     prep = result.extra.get("prepare", {})
@@ -283,16 +325,23 @@ def _run(
         "evaluations": result.evaluations[-1:] if result.evaluations else [],
         **({"report": domain_report} if domain_report else {}),
     }
+    if planner is not None:
+        write_model(domain.prolog, domain.module, planner.model, folder.folder)
+        meta["planning"] = planner.report()
     export_policy(domain, policy.tables, folder.folder, config=config, meta=meta)
     return RunSummary(folder.folder, prep, training, result.evaluations, domain_report, policy)
 
 
 def _snapshot(
-    domain: Domain, agents: dict[str, Agent], seed: int, extra: dict[str, Any]
+    domain: Domain,
+    agents: dict[str, Agent],
+    seed: int,
+    extra: dict[str, Any],
+    planner: Planner | None,
 ) -> dict[str, Any]:
     from pyrelrl.learn.train import snapshot
 
-    return snapshot(0, seed, domain, agents, extra)
+    return snapshot(0, seed, domain, agents, extra, planner)
 
 
 def train_from_file(

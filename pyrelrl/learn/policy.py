@@ -9,6 +9,7 @@ r-action is then drawn uniformly (chapter Algorithm 1), from the caller's genera
 
 from __future__ import annotations
 
+import gzip
 import json
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -172,10 +173,20 @@ def read_meta(folder: Path) -> dict[str, Any]:
         raise ConfigError(
             f"a policy folder of another format (expected format {FORMAT}); retrain it", path
         )
-    for name in (meta.get("learned", LEARNED_FILE), QTABLE_FILE):
-        if not (folder / name).is_file():
-            raise ConfigError(f"the policy folder lacks {name}", folder)
+    learned = meta.get("learned", LEARNED_FILE)
+    if not (folder / learned).is_file():
+        raise ConfigError(f"the policy folder lacks {learned}", folder)
+    if _qtable_path(folder) is None:
+        raise ConfigError(f"the policy folder lacks {QTABLE_FILE}", folder)
     return meta
+
+
+def _qtable_path(folder: Path) -> Path | None:
+    # A wheel carries large shipped tables gzipped (setup.py); the repository keeps them plain.
+    for name in (QTABLE_FILE, QTABLE_FILE + ".gz"):
+        if (folder / name).is_file():
+            return folder / name
+    return None
 
 
 def make_domain(
@@ -195,12 +206,14 @@ def make_domain(
 
 
 def load_tables(folder: str | Path) -> dict[str, QTable]:
-    """The Q-tables of a policy folder's ``qtable.json``."""
-    path = Path(folder) / QTABLE_FILE
+    """The Q-tables of a policy folder's ``qtable.json`` (or ``qtable.json.gz``)."""
+    path = _qtable_path(Path(folder))
+    if path is None:
+        raise ConfigError(f"no {QTABLE_FILE}", folder)
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        raw = path.read_bytes()
+        text = (gzip.decompress(raw) if path.suffix == ".gz" else raw).decode("utf-8")
+        data = json.loads(text)
         return {k: QTable.from_json(v) for k, v in data.items()}
-    except FileNotFoundError:
-        raise ConfigError(f"no {QTABLE_FILE}", path.parent) from None
-    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
+    except (OSError, EOFError, KeyError, TypeError, ValueError) as e:  # gzip, UTF-8, JSON
         raise ConfigError(f"unreadable Q-table ({e})", path) from e

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import IO, Any
 
@@ -32,13 +32,23 @@ METRICS_FILE = "metrics.jsonl"
 EVALUATIONS_FILE = "evaluations.jsonl"
 CHECKPOINTS = "checkpoints"
 
+RowListener = Callable[[str, dict[str, Any]], None]
+"""Told of every row appended: (``METRICS_FILE`` or ``EVALUATIONS_FILE``, the row)."""
+
 
 class RunFolder:
     """Files of one training run (see the module docstring)."""
 
-    def __init__(self, folder: str | Path, config: RunConfig | None = None) -> None:
+    def __init__(
+        self,
+        folder: str | Path,
+        config: RunConfig | None = None,
+        *,
+        on_row: RowListener | None = None,
+    ) -> None:
         self.folder = Path(folder)
         self.config = config
+        self.on_row = on_row
         self._state: dict[str, Any] | None = None
         self._loaded = False
         self._files: dict[str, IO[str]] = {}
@@ -127,6 +137,8 @@ class RunFolder:
         if f is None:
             f = self._files[name] = (self.folder / name).open("a", encoding="utf-8")
         f.write(json.dumps(row, sort_keys=True) + "\n")
+        if self.on_row is not None:
+            self.on_row(name, row)
 
     def append_metrics(self, row: dict[str, Any]) -> None:
         """One training episode's row (``row["episode"]`` is its 0-based index)."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -23,6 +23,17 @@ from pyrelrl.progress import Progress
 
 Schedule = Callable[[int], tuple[float, float]]
 """episode index -> (alpha, epsilon) for that episode."""
+
+
+class EpisodeHook(Protocol):
+    """Work done after every training episode whose state goes into the checkpoints with the
+    Q-tables (the model-based learners' model and planning, :mod:`pyrelrl.learn.modelbased`)."""
+
+    def after_episode(self, episode: int, result: EpisodeResult) -> None: ...
+
+    def state(self) -> dict[str, Any]: ...
+
+    def restore(self, state: Mapping[str, Any]) -> None: ...
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -93,6 +104,7 @@ def train(
     label: str = "training",
     stop_at: int | None = None,
     extra: Mapping[str, Any] | None = None,
+    hook: EpisodeHook | None = None,
 ) -> TrainResult:
     """Train ``agents`` (one per kind) for ``episodes`` episodes.
 
@@ -104,6 +116,8 @@ def train(
     policy's figures after n episodes. ``metric`` maps an episode row to a number shown in
     the progress bar. ``stop_at`` ends the run early after that episode, as an interruption
     would. ``extra`` is stored in every checkpoint and given back in ``TrainResult.extra``.
+    ``hook.after_episode`` runs after each episode (before its evaluation and checkpoint);
+    its ``state()`` is checkpointed and restored on resume.
     """
     folder = run if isinstance(run, RunFolder) or run is None else RunFolder(run)
     if folder is not None and not isinstance(run, RunFolder):
@@ -114,6 +128,8 @@ def train(
     if state is not None:
         check_resumable(state, seed, set(agents), folder.checkpoints)  # type: ignore[union-attr]
         start = _restore(state, domain, agents, out)
+        if hook is not None:
+            hook.restore(state["hook"])
         out.history = folder.metrics()  # type: ignore[union-attr]
         out.evaluations = folder.evaluations()  # type: ignore[union-attr]
     last = episodes if stop_at is None else min(stop_at, episodes)
@@ -145,6 +161,8 @@ def train(
             provenance=f"training episode {episode}",
             avoid_revisits=avoid_revisits,
         )
+        if hook is not None:
+            hook.after_episode(episode, result)
         row = summarise(result, episode)
         out.history.append(row)
         if folder is not None:
@@ -158,16 +176,21 @@ def train(
         if eval_every > 0 and done % eval_every == 0:
             evaluation(done)
         if folder is not None and (done % checkpoint_every == 0 or done == last):
-            folder.save(snapshot(done, seed, domain, agents, out.extra))
+            folder.save(snapshot(done, seed, domain, agents, out.extra, hook))
     bar.close()
     return out
 
 
 def snapshot(
-    done: int, seed: int, domain: Domain, agents: Mapping[str, Agent], extra: Mapping[str, Any]
+    done: int,
+    seed: int,
+    domain: Domain,
+    agents: Mapping[str, Agent],
+    extra: Mapping[str, Any],
+    hook: EpisodeHook | None = None,
 ) -> dict[str, Any]:
     """A checkpoint's payload after ``done`` episodes."""
-    return {
+    payload = {
         "episode": done,
         "seed": seed,
         "rng": "per-episode: default_rng([seed, episode, 1]); env seed from "
@@ -176,6 +199,9 @@ def snapshot(
         "learned": list(domain.learned.entries) if domain.learned is not None else None,
         "extra": dict(extra),
     }
+    if hook is not None:
+        payload["hook"] = hook.state()
+    return payload
 
 
 def _restore(

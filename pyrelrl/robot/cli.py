@@ -103,6 +103,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     ex.add_argument("--navigate-policy", type=Path, default=None)
     ex.add_argument("--follow-policy", type=Path, default=None)
     ex.add_argument("--no-plots", action="store_true")
+    ex.add_argument(
+        "--from",
+        dest="from_json",
+        type=Path,
+        metavar="JSON",
+        help="run nothing: draw the bar charts (Figures 11-12) of an existing experiments.json "
+        "into --out",
+    )
     ex.set_defaults(func=cmd_experiments)
 
 
@@ -233,8 +241,13 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 def cmd_experiments(args: argparse.Namespace) -> int:
     from pyrelrl.robot.experiments import run_experiments
+    from pyrelrl.robot.figures import bar_figures, read_experiments
     from pyrelrl.robot.spec import shipped_policy
 
+    if args.from_json is not None:
+        files = bar_figures(read_experiments(args.from_json), args.out)
+        print("written: " + ", ".join(map(str, files)))
+        return 0
     policies = {
         "navigate": args.navigate_policy or shipped_policy("navigate"),
         "follow": args.follow_policy or shipped_policy("follow"),
@@ -243,6 +256,6 @@ def cmd_experiments(args: argparse.Namespace) -> int:
     print(summary["table"])
     print(
         f"written: {args.out}/experiments.json, summary.md"
-        + ("" if args.no_plots else ", paths_*.png")
+        + ("" if args.no_plots else ", paths_*.png, bars_*.png")
     )
     return 0

@@ -1,5 +1,6 @@
 """The chapter's 120 experiments: every map x (10 navigate + 10 follow tasks) x (discrete,
-continuous) with the policies learned on map1; a summary JSON, a Markdown table and plots."""
+continuous) with the policies learned on map1; a summary JSON, a Markdown table, the paths
+and the bar charts of Figures 11-12 (:mod:`pyrelrl.robot.figures`)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.learn import Policy
 from pyrelrl.progress import Progress
 from pyrelrl.robot.evaluation import MODES, evaluate_policy, expert_runs, summary, task_row
+from pyrelrl.robot.figures import bar_figures
 from pyrelrl.robot.lwr import read_lwr
 from pyrelrl.robot.maps import RobotMap, load_map
 from pyrelrl.robot.run import leader_route_score
@@ -29,7 +31,8 @@ def run_experiments(
     progress: bool = True,
 ) -> dict[str, Any]:
     """Every map x policy (by task kind) x mode, beside the planner expert and, for follow,
-    the leader's own route; writes ``experiments.json``, ``summary.md`` and the plots."""
+    the leader's own route; writes ``experiments.json``, ``summary.md`` and the plots
+    (``paths_<map>_<task>.png``, ``bars_<task>.png``)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     results: list[dict[str, Any]] = []
@@ -68,6 +71,7 @@ def run_experiments(
     atomic_write_text(out / "summary.md", table + "\n")
     if plots:
         plot_paths(out, all_paths)
+        bar_figures(data, out)
     return data
 
 

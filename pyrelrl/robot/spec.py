@@ -128,6 +128,21 @@ class RobotSpec(DomainSpec):
         env: Environment = config.section("environment")
         return load_map(find_map(ref or env.map, config))
 
+    def example_queries(self) -> list[str]:
+        """A corridor on map1 seen by the navigate kind (``robot(Place, Goal, Route, Leader,
+        Free, Doors, Walls, Corners, Obstacles)``, degrees and metres): the r-state, the
+        r-actions on offer, the policy's choice."""
+        s = (
+            "S = robot(in_corridor, goal(-91.4, 7.0), route(-61.2, 0.76), none, "
+            "free(0.54, 0.45, 0.95), [], [wall(-25.8, 0.9, 2.34), wall(64.3, 0.48, 1.12)], "
+            "[corner(2.0, 1.01)], [obstacle(150.0, 1.01)])"
+        )
+        return [
+            f"{s}, relrl:rstate(robot, navigate, S, RS).",
+            f"{s}, relrl:applicable(robot, navigate, S, Actions).",
+            f"{s}, relrl:best_action(robot, navigate, S, Id, Moves).",
+        ]
+
     def make_env(self, config: RunConfig) -> RobotEnv:
         env: Environment = config.section("environment")
         _check(config)

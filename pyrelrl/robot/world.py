@@ -13,11 +13,14 @@ from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
-import pymunk
 
+from pyrelrl.extras import lazy
 from pyrelrl.robot.geometry import WALL_HALF_THICKNESS
 from pyrelrl.robot.maps import ROBOT_RADIUS, RobotMap, Task
 from pyrelrl.robot.sensors import RayCaster, SensorReading, Sensors
+
+# pymunk is the robot extra: imported when the first world is built (pyrelrl.extras).
+pymunk = lazy("pymunk", "the robot domain")
 
 CONTROL_HZ = 10
 SUBSTEPS = 5

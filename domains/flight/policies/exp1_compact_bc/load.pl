@@ -4,3 +4,5 @@
 :- ensure_loaded('../../rules.pl').
 :- ensure_loaded('learned.pl').
 :- ensure_loaded('policy.pl').
+:- prolog_load_context(directory, Dir), directory_file_path(Dir, 'model.pl', F),
+   ( exists_file(F) -> ensure_loaded(F) ; true ).

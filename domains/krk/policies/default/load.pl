@@ -5,3 +5,5 @@
 :- ensure_loaded('learned.pl').
 :- ensure_loaded('../../fallback.pl').
 :- ensure_loaded('policy.pl').
+:- prolog_load_context(directory, Dir), directory_file_path(Dir, 'model.pl', F),
+   ( exists_file(F) -> ensure_loaded(F) ; true ).
