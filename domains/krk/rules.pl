@@ -168,8 +168,9 @@ rook_threatened(S, V) :- ( hanging(S) -> V = yes ; V = no ).
 rook_protected(krk(_, WK, WR, _), V) :- ( cheb(WK, WR, 1) -> V = yes ; V = no ).
 
 %!  l_pattern(+State, -YesNo) is det.
-%   The chapter's L shape: the kings a knight's move apart and the rook on the line that
-%   separates them, next to the black king's file or rank (as after the check of Figure 1).
+%   The kings a knight's move apart and the rook on the line that separates them. A relation
+%   of this project's r-state, not the chapter's L of Exhibit 1 (exhibit1.pl's l_shape/2,
+%   the kings in opposition and the rook on the black king's line across theirs).
 l_pattern(krk(_, sq(KF, KR), sq(F, R), sq(BF, BR)), V) :-
     DF is abs(KF - BF), DR is abs(KR - BR),
     (   (   DF =:= 1, DR =:= 2, R > min(KR, BR), R < max(KR, BR)
@@ -348,17 +349,10 @@ slide(N, F, R, DF, DR, WK, BK, T) :-
 %   The chapter's make_move/6 in this representation: transition/4 with Kind last.
 make_move(S1, M, S2, krk) :- transition(krk, S1, M, S2).
 
-% --- a hand-written r-action in the form of Exhibit 1 ----------------------------------
+% --- Exhibit 1 ----------------------------------------------------------------------
 
-%   The chapter's r-action 2: with the kings in opposition and the rook dividing them, move
-%   the rook so that it is not threatened and the pieces form the L pattern. Id 0 keeps it
-%   apart from induced ids (which start at 1).
-r_action(0, krk, S1, move(rook, From, To), S2) :-
-    rook_divides(S1, yes),
-    opposition(S1, yes),
-    make_move(S1, move(rook, From, To), S2, krk),
-    rook_threatened(S2, no),
-    l_pattern(S2, yes).
+%   The chapter's r-action 2 (Exhibit 1) is in exhibit1.pl, with the L of its Figure 1
+%   (l_shape/2). It is not loaded with these rules: the shipped policy never offered it.
 
 % --- the fallback's move classes (used by fallback.pl) --------------------------------
 

@@ -1,4 +1,5 @@
-"""``pyrelrl krk ...``: tablebase, traces, train, eval, aliasing and waste sub-commands.
+"""``pyrelrl krk ...``: tablebase, traces, train, eval, exhibit1, aliasing and waste
+sub-commands.
 
 ``krk train`` is ``pyrelrl train krk`` with KRK's older flags, each only overriding a key of
 the TOML configuration; ``krk eval`` plays KRK's figures (``--positions all``, other board
@@ -115,6 +116,18 @@ def register(subparsers: Any) -> None:
     p.add_argument("--json", type=Path, default=None)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_eval)
+
+    p = sub.add_parser(
+        "exhibit1",
+        help="the chapter's Exhibit 1: its r-state's extension and where it applies",
+        description="Counts, over every legal white-to-move position of the board, those in "
+        "the r-state 'kings in opposition, rook divides them' and those where Exhibit 1 "
+        "(domains/krk/exhibit1.pl) has an instance, and checks the r-action against Figure "
+        "1's manoeuvre found by move generation.",
+    )
+    p.add_argument("--size", type=_size, default=8)
+    p.add_argument("--json", type=Path, help="write the counts here")
+    p.set_defaults(func=cmd_exhibit1)
 
     p = sub.add_parser(
         "aliasing",
@@ -281,6 +294,25 @@ def cmd_eval(args: argparse.Namespace) -> int:
         atomic_write_text(args.json, text + "\n")
     print(text)
     return 0
+
+
+def cmd_exhibit1(args: argparse.Namespace) -> int:
+    """Print (and write) Exhibit 1's counts on one board size."""
+    from pyrelrl.krk.exhibit1 import exhibit1_report
+
+    if args.size < 4:
+        raise InputError(f"--size must be at least 4, got {args.size}")
+    rep = exhibit1_report(args.size)
+    if args.json is not None:
+        atomic_write_text(args.json, json.dumps(rep, indent=1) + "\n")
+    n = args.size
+    print(
+        f"{n}x{n}: {rep['rstate_extension']} positions in the r-state (chapter on 8x8: "
+        f"more than 3,000), Exhibit 1 applies in {rep['applies_positions']} (more than 1,000) "
+        f"with {rep['instances']} instances; disagreements with Figure 1's manoeuvre: "
+        f"{len(rep['figure1_disagreements'])}"
+    )
+    return 0 if not rep["figure1_disagreements"] else 1
 
 
 def cmd_aliasing(args: argparse.Namespace) -> int:

@@ -474,8 +474,8 @@ def test_a_second_training_in_one_process_keeps_the_signature_index(prolog, tmp_
         if run == 1:  # after the old-style file: krk:Body from then on (the engine is shared)
             assert qualified_body(d, 1)
         assert count(d, "sig_", 7) == induced
-        # r-action 0 of the rules and fallback 900001: the rest of their bodies runs.
-        assert count(d, "subset_", 5) == 2 and count(d, "general_", 4) == 0
+        # fallback 900001: the rest of its body runs.
+        assert count(d, "subset_", 5) == 1 and count(d, "general_", 4) == 0
         assert count(d, "sig_test_", 4) == 1  # fallback 900002, answered from the signatures
         d.consult_extra(extra)
         assert count(d, "post_subset_", 6) == 1  # 900009: no precondition, one post feature
@@ -490,7 +490,7 @@ def test_indexed_answers_are_every_clauses_with_the_shipped_policy(prolog):
     with krk_domain(prolog=prolog, cache_size=0) as d:
         d.consult_extra(POLICY / "learned.pl")
         d.consult_extra(fallback_path())
-        assert len(d.r_action_ids(KIND)) == 7678
+        assert len(d.r_action_ids(KIND)) == 7677  # learned + fallbacks (no Exhibit 1)
         for n, count in ((8, 25), (5, 8), (12, 8)):
             for s in (position_term(p, n) for p in legal_positions(n, count, n)):
                 got = indexed(d, s)
