@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from pyrelrl.learn.config import RunConfig
 
 CONFIGS = {"navigate": "train.toml", "follow": "train_follow.toml"}
+TEACHERS = ("scripted", "none", "keyboard", "joystick")  # pyrelrl.robot.teaching.TEACHERS
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -93,6 +94,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=int,
         default=0,
         help="run j of task i has noise seed i + 1000 * (seed + lap); default 0 (the chapter's)",
+    )
+    ev.add_argument(
+        "--teacher",
+        choices=list(TEACHERS),
+        default="scripted",
+        help="who answers where no r-action applies: the scripted route teacher (default), "
+        "you at the keyboard or joystick (needs pygame-ce), or none (the run fails there)",
+    )
+    ev.add_argument(
+        "--store",
+        action="store_true",
+        help="keep each answer as a new r-action in the policy folder's learned.pl (the "
+        "chapter's robot learning from its user)",
     )
     add_set_option(ev)
     ev.add_argument("--json", type=Path, default=None, help="write the results here")
@@ -214,6 +228,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     from pyrelrl.learn.config import CONFIG_FILE
     from pyrelrl.robot.spec import SPEC, shipped_policy
     from pyrelrl.robot.state import task_kind
+    from pyrelrl.robot.teaching import Taught, store_taught
 
     folder = args.policy or shipped_policy(args.task or "navigate")
     flags = _flags(
@@ -228,12 +243,22 @@ def cmd_eval(args: argparse.Namespace) -> int:
     with Policy.load(folder) as pol:
         if args.task is not None and task_kind(pol.kinds[0]) != args.task:
             raise ConfigError(f"the policy is for {pol.kinds[0]}, not {args.task}", folder)
-        res = SPEC.evaluation(pol, config, runs=args.runs, seed=args.seed)
+        if args.store and args.teacher == "none":
+            raise ConfigError("--store needs a teacher (--teacher none answers nothing)")
+        taught = Taught() if args.store else None
+        res = SPEC.evaluation(
+            pol, config, runs=args.runs, seed=args.seed, teacher=args.teacher, taught=taught
+        )
+        stored = store_taught(pol, taught) if taught is not None else None
     print(
         f"{res['map']} {res['task']} {res['mode']}: {res['runs']} runs, success "
         f"{res['success_rate']:.0%}, path error {res['path_error']}, proximity penalty "
-        f"{res['proximity_penalty']}, time {res['time_s']} s"
+        f"{res['proximity_penalty']}, time {res['time_s']} s; teacher ({args.teacher}) "
+        f"{res['teacher_share']:.2%} of the decisions, {res['unanswered']} unanswered"
     )
+    if taught is not None:
+        n = len(taught.entries)
+        print(f"{n} new r-action(s) stored" + (f" in {stored}" if stored else ""))
     if args.json:
         atomic_write_text(args.json, json.dumps(res, indent=1))
     return 0

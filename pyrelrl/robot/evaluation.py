@@ -24,9 +24,10 @@ from pyrelrl.robot.maps import RobotMap
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import default_classifier
 from pyrelrl.robot.planner import GridPlanner
-from pyrelrl.robot.route import RouteTracker, observe, route_action
+from pyrelrl.robot.route import RouteTracker, observe
 from pyrelrl.robot.run import RunResult, run_task
 from pyrelrl.robot.state import task_kind
+from pyrelrl.robot.teaching import Taught, Teacher, scripted_teacher
 from pyrelrl.robot.world import DISCRETE_COMMANDS, World
 
 MODES = ("discrete", "continuous")
@@ -38,8 +39,11 @@ class PolicyController:
 
     Each decision: state term -> :meth:`Policy.act` (r-state, offered r-actions, the one
     greedy rule) -> discrete command, or (``continuous``) the LWR over the registers of the
-    same r-state and action, falling back to the discrete command without a register. The
-    scripted teacher answers where no r-action applies (counted in ``counts["teacher"]``).
+    same r-state and action, falling back to the discrete command without a register. Where
+    no r-action applies the teacher answers (counted in ``counts["teacher"]``; the default
+    is the scripted route teacher); with no teacher, or a teacher who gives no answer, the
+    run ends there (``quit_reason`` ``no_action``, counted in ``counts["unanswered"]``). With
+    ``taught`` each answer is also induced as an r-action (:mod:`pyrelrl.robot.teaching`).
     """
 
     def __init__(
@@ -50,6 +54,9 @@ class PolicyController:
         *,
         lwr: LWRDatabase | None = None,
         seed: int = 0,
+        teacher: Teacher | None = scripted_teacher,
+        taught: Taught | None = None,
+        where: str = "",
     ):
         if mode not in MODES:
             raise ValueError(f"mode must be discrete or continuous, not {mode!r}")
@@ -61,18 +68,32 @@ class PolicyController:
         self.rng = np.random.default_rng(seed)
         self.tracker: RouteTracker | None = None
         self.counts: Counter[str] = Counter()
+        self.teacher, self.taught, self.where = teacher, taught, where
+        self.quit = False
+        self.quit_reason = "no_action"
 
     def __call__(self, obs: Observation) -> tuple[float, float]:
         if obs.step == 0 or self.tracker is None:
             self.tracker = RouteTracker(obs.task, self.planner)
         snap, term = observe(obs, self.tracker)
         decision = self.policy.act(self.kind, term, self.rng)
+        self.counts["decisions"] += 1
         if decision.action is None:
+            answer = None if self.teacher is None else self.teacher(obs, snap)
+            if answer is None:  # nobody to ask (no_action), or the person ended the run
+                self.counts["unanswered"] += 1
+                self.quit = True
+                self.quit_reason = "no_action" if self.teacher is None else "ended"
+                return 0.0, 0.0
             self.counts["teacher"] += 1
-            action = route_action(snap)
+            action = answer
+            if self.taught is not None:
+                where = f"{self.where} step {obs.step}".strip()
+                self.counts["stored"] += self.taught.learn(
+                    self.policy, self.kind, term, action, where
+                )
         else:
             action = str(decision.action)
-        self.counts["decisions"] += 1
         if self.mode == "continuous" and self.lwr is not None:
             cmd = self.lwr.predict(lwr_key(decision.rstate, action), snap.lwr_features())
             if cmd is not None:
@@ -149,10 +170,14 @@ def evaluate_policy(
     max_steps: int = 1500,
     keep_paths: bool = False,
     progress: bool = False,
+    teacher: Teacher | None = scripted_teacher,
+    taught: Taught | None = None,
 ) -> dict[str, Any]:
     """``runs`` runs (default: one per task) of the policy on the map's tasks of its kind
     (those in ``tasks``), seeded as the module docstring says; figures per run and averaged.
-    With ``keep_paths`` the driven paths go in ``paths`` (one per run)."""
+    With ``keep_paths`` the driven paths go in ``paths`` (one per run). ``teacher`` and
+    ``taught``: see :class:`PolicyController`; ``teacher_share`` is the share of all
+    decisions the teacher made."""
     kind = policy.kinds[0]
     ids = kind_tasks(robot_map, kind, tasks)
     if not ids:
@@ -169,7 +194,16 @@ def evaluate_policy(
     for j in range(n):
         i = ids[j % len(ids)]
         noise = i + LAP_SEEDS * (seed + j // len(ids))
-        ctl = PolicyController(policy, robot_map, mode, lwr=lwr, seed=noise)
+        ctl = PolicyController(
+            policy,
+            robot_map,
+            mode,
+            lwr=lwr,
+            seed=noise,
+            teacher=teacher,
+            taught=taught,
+            where=f"evaluation on {robot_map.name}, task {i}, noise seed {noise}",
+        )
         ref = experts[i].path if i in experts else None
         res = run_task(
             world,
@@ -190,8 +224,15 @@ def evaluate_policy(
         "task": task_kind(kind),
         "mode": mode,
         **summary(rows),
+        "teacher_share": _share(rows, "teacher"),
+        "unanswered": sum(r.get("unanswered", 0) for r in rows),
         "per_task": rows,
     }
     if keep_paths:
         out["paths"] = paths
     return out
+
+
+def _share(rows: list[dict[str, Any]], key: str) -> float:
+    decisions = sum(r.get("decisions", 0) for r in rows)
+    return sum(r.get(key, 0) for r in rows) / decisions if decisions else 0.0

@@ -110,8 +110,8 @@ def run_task(
             place_classifier,
         )
         v, omega = controller(obs)
-        if getattr(controller, "quit", False):  # a person ended the run (HandDriver)
-            reason = "ended"
+        if getattr(controller, "quit", False):  # a person ended it, or nobody could answer
+            reason = getattr(controller, "quit_reason", "ended")
             break
         info = world.step(float(v), float(omega))
         x, y, _ = world.pose

@@ -45,6 +45,7 @@ from pyrelrl.robot.recording import (
 )
 from pyrelrl.robot.route import RouteTeacher
 from pyrelrl.robot.state import KINDS, sample_states, task_kind
+from pyrelrl.robot.teaching import HandTeacher, Taught, make_teacher
 
 
 @dataclass(frozen=True)
@@ -182,25 +183,36 @@ class RobotSpec(DomainSpec):
         runs: int | None = None,
         seed: int = 0,
         progress: bool = False,
+        teacher: str = "scripted",
+        taught: Taught | None = None,
     ) -> dict[str, Any]:
-        """:func:`evaluate_policy` as ``[evaluation]`` says (``runs`` None: each task once)."""
+        """:func:`evaluate_policy` as ``[evaluation]`` says (``runs`` None: each task once),
+        with the teacher named ``teacher`` (:data:`pyrelrl.robot.teaching.TEACHERS`)."""
         ev: Evaluation = config.section("evaluation")
         lwr = read_lwr(policy.folder) if policy.folder is not None else None
         if ev.mode == "continuous" and lwr is None:
             raise ConfigError(
                 "the continuous mode needs the policy folder's lwr.json", policy.folder
             )
-        return evaluate_policy(
-            policy,
-            self.robot_map(config, ev.map or None),
-            ev.mode,
-            lwr=lwr,
-            tasks=ev.tasks,
-            runs=runs,
-            seed=seed,
-            max_steps=ev.max_steps,
-            progress=progress,
-        )
+        robot_map = self.robot_map(config, ev.map or None)
+        asked = make_teacher(teacher, robot_map)
+        try:
+            return evaluate_policy(
+                policy,
+                robot_map,
+                ev.mode,
+                lwr=lwr,
+                tasks=ev.tasks,
+                runs=runs,
+                seed=seed,
+                max_steps=ev.max_steps,
+                progress=progress,
+                teacher=asked,
+                taught=taught,
+            )
+        finally:
+            if isinstance(asked, HandTeacher):
+                asked.close()
 
     def finish(self, ctx: RunContext) -> dict[str, Any]:
         """``lwr.json`` from the run's traces (recorded again after a resume: recording is
