@@ -95,13 +95,13 @@ SETTINGS = {
     "robot": Setting(
         "robot",
         "domains/robot/train.toml",
-        "success",
+        "success_rate",
         ("training.episodes=40", "training.eval_every=10", "training.eval_episodes=6"),
     ),
     "flight": Setting(
         "flight",
         "domains/flight/train.toml",
-        "all100",
+        "pct_within_100ft",
         ("training.episodes=60", "training.eval_every=20", "training.eval_episodes=3"),
     ),
 }

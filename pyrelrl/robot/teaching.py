@@ -14,7 +14,6 @@ and :func:`store_taught` appends the new clauses to the policy folder's ``learne
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
@@ -46,23 +45,11 @@ def scripted_teacher(_obs: Observation, snap: Snapshot) -> str:
 
 
 class HandTeacher:
-    """A person answers through :class:`~pyrelrl.robot.teleop.HandDriver`'s window."""
+    """A person answers through a :class:`~pyrelrl.robot.teleop.HandDriver`'s window."""
 
-    def __init__(
-        self,
-        robot_map: RobotMap,
-        *,
-        joystick: bool = False,
-        realtime: bool = True,
-        show: bool = True,
-        on_frame: Callable[[HandDriver], None] | None = None,
-    ) -> None:
-        from pyrelrl.robot.teleop import HandDriver
-
-        self.driver = HandDriver(
-            robot_map, joystick=joystick, realtime=realtime, show=show, on_frame=on_frame
-        )
-        self.name = self.driver.name
+    def __init__(self, driver: HandDriver) -> None:
+        self.driver = driver
+        self.name = driver.name
 
     def __call__(self, obs: Observation, snap: Snapshot) -> str | None:
         while True:  # the robot stands still until the person gives a command
@@ -83,7 +70,9 @@ def make_teacher(name: str, robot_map: RobotMap) -> Teacher | None:
     if name == "none":
         return None
     if name in ("keyboard", "joystick"):
-        return HandTeacher(robot_map, joystick=name == "joystick")
+        from pyrelrl.robot.teleop import HandDriver
+
+        return HandTeacher(HandDriver(robot_map, joystick=name == "joystick"))
     raise ConfigError(f"unknown teacher {name!r} (one of {', '.join(TEACHERS)})")
 
 

@@ -82,7 +82,9 @@ def test_a_hand_teacher_answers_with_the_keys_held(
         d.v, d.omega = keys_to_command(False, False, len(frames) % 2 == 0, False)
         d.quit = len(frames) > 40
 
-    hand = HandTeacher(map1, realtime=False, show=False, on_frame=left_after_a_pause)
+    from pyrelrl.robot.teleop import HandDriver
+
+    hand = HandTeacher(HandDriver(map1, realtime=False, show=False, on_frame=left_after_a_pause))
     taught = Taught()
     try:
         with Policy.load(sparse_policy) as pol:
