@@ -3,13 +3,16 @@
     scripts/run python -m pip install -e '.[baselines]'
     scripts/run python benchmarks/baselines.py run blocks --method ppo_raw --seeds 0 1 2
     scripts/run python benchmarks/baselines.py run blocks --method ours --seeds 0 1 2
+    scripts/run python benchmarks/baselines.py run krk --method ours_few_demos --seeds 0 1 2
     scripts/run python benchmarks/baselines.py report          # baselines.md + one PNG per domain
 
 Methods: ``ppo_raw`` (PPO, or MaskablePPO where actions are masked, on the raw twin:
 primitive observations and actions), ``ppo_relational`` (MaskablePPO on the relational view:
 the r-state and the shipped policy's r-action ids) and ``ours`` (the pipeline's
 ``domains/<domain>/train.toml``: cloning, seeding, rQ / Q(lambda), with ``training.episodes``
-set to each point of the curve). Every method is scored by greedy play on the same evaluation
+set to each point of the curve; ``ours_no_oracle`` with seeding from the traces' returns
+instead of an oracle; ``ours_few_demos`` with no RL episode, no oracle and only the task's
+``demo_points`` expert episodes: how few demonstrations cloning needs). Every method is scored by greedy play on the same evaluation
 episodes (the same starts and seeds as ``pyrelrl eval`` and each domain's transfer figures).
 Learners use sb3's defaults except ``n_steps`` (see :data:`TASKS`); torch on one CPU thread.
 
@@ -69,6 +72,10 @@ class Task:
     no_oracle: dict[str, Any] | None = None
     """The ``[seeding]`` table of ``ours_no_oracle``, for a domain whose shipped seeding is
     an oracle (KRK's tablebase ``quality``)."""
+    demo_points: tuple[int, ...] = ()
+    """``ours_few_demos``: the numbers of expert episodes (``demo_key``) of its curve, no RL
+    episodes and no oracle: how few demonstrations cloning needs."""
+    demo_key: str = ""
 
 
 # -- evaluation episodes, as each domain's own evaluation draws them --------------------------
@@ -143,6 +150,8 @@ TASKS: dict[str, Task] = {
         n_steps=2048,
         ours_points=(0, 3000),
         no_oracle={"strategy": "returns", "alpha": 0.1, "gamma": 0.95, "sweeps": 3},
+        demo_points=(5, 10, 20, 50, 100, 200),
+        demo_key="demonstrations.games",
     ),
     "robot": Task(
         "robot",
@@ -319,8 +328,11 @@ def ours_config(task: Task, overrides: dict[str, Any], oracle: bool) -> Any:
     return config_from_table(data, spec.schema(), path)
 
 
-def train_ours(task: Task, seed: int, out: Path, oracle: bool = True) -> dict[str, Any]:
-    """The pipeline once per curve point (``training.episodes`` = the point), seed ``seed``."""
+def train_ours(
+    task: Task, seed: int, out: Path, oracle: bool = True, few_demos: bool = False
+) -> dict[str, Any]:
+    """The pipeline once per curve point, seed ``seed``: ``training.episodes`` = the point,
+    or with ``few_demos`` no RL and the point's number of expert episodes (no oracle)."""
     from pyrelrl import registry
     from pyrelrl.learn import run
 
@@ -328,11 +340,15 @@ def train_ours(task: Task, seed: int, out: Path, oracle: bool = True) -> dict[st
     curve = []
     start = time.perf_counter()
     prepare: dict[str, Any] = {}
-    for episodes in task.ours_points:
+    if few_demos:
+        points = [(0, {task.demo_key: n}, f"_d{n}") for n in task.demo_points]
+    else:
+        points = [(e, {}, "") for e in task.ours_points]
+    variant = "_few_demos" if few_demos else "" if oracle else "_no_oracle"
+    for episodes, more, tag in points:
         overrides = {"seed": seed, "training.episodes": episodes, "training.eval_every": 0}
-        config = ours_config(task, overrides, oracle)
-        variant = "" if oracle else "_no_oracle"
-        folder = out / f"{task.domain}{variant}_s{seed}_e{episodes}"
+        config = ours_config(task, overrides | more, oracle)
+        folder = out / f"{task.domain}{variant}_s{seed}_e{episodes}{tag}"
         summary = run(spec, config, folder, progress=False)
         assert summary.policy is not None
         try:
@@ -354,6 +370,8 @@ def train_ours(task: Task, seed: int, out: Path, oracle: bool = True) -> dict[st
         print(f"  {task.domain} ours{variant} seed {seed}: {curve[-1]}", flush=True)
     seeding = prepare.get("seeding", {})
     changed = "" if oracle else f", [seeding] = {task.no_oracle}"
+    if few_demos:
+        changed += f", training.episodes = 0, {task.demo_key} in {list(task.demo_points)}"
     return {
         "algorithm": f"pipeline (domains/{task.domain}/train.toml{changed})",
         "oracle_in_learner": bool(seeding.get("oracle")),
@@ -390,11 +408,17 @@ def run_command(args: argparse.Namespace) -> None:
     task = TASKS[args.domain]
     steps = args.steps or task.steps
     for seed in args.seeds:
-        if args.method in ("ours", "ours_no_oracle"):
-            if args.method == "ours_no_oracle" and task.no_oracle is None:
+        if args.method.startswith("ours"):
+            if args.method != "ours" and task.no_oracle is None:
                 raise SystemExit(f"{task.domain}'s shipped configuration uses no oracle")
-            row = train_ours(task, seed, Path(args.work), oracle=args.method == "ours")
-            budget = {"points": list(task.ours_points), "truncated": False}
+            few = args.method == "ours_few_demos"
+            if few and not task.demo_points:
+                raise SystemExit(f"{task.domain} has no demonstration points")
+            row = train_ours(
+                task, seed, Path(args.work), oracle=args.method == "ours", few_demos=few
+            )
+            points = task.demo_points if few else task.ours_points
+            budget = {"points": list(points), "truncated": False}
         else:
             row = train_ppo(task, args.method, seed, steps)
             budget = {
@@ -423,10 +447,11 @@ MEASURED = {
 }
 """What each domain's success is, for the report."""
 
-METHODS = ("ours", "ours_no_oracle", "ppo_relational", "ppo_raw")
+METHODS = ("ours", "ours_no_oracle", "ours_few_demos", "ppo_relational", "ppo_raw")
 LABELS = {
     "ours": "rQ + BC (pipeline)",
     "ours_no_oracle": "rQ + BC, seeding from returns (no oracle)",
+    "ours_few_demos": "BC from few expert games, no RL, no oracle",
     "ppo_relational": "MaskablePPO, relational view",
     "ppo_raw": "PPO / MaskablePPO, raw twin",
 }
