@@ -12,8 +12,9 @@ the r-state and the shipped policy's r-action ids) and ``ours`` (the pipeline's
 ``domains/<domain>/train.toml``: cloning, seeding, rQ / Q(lambda), with ``training.episodes``
 set to each point of the curve; ``ours_no_oracle`` with seeding from the traces' returns
 instead of an oracle; ``ours_few_demos`` with no RL episode, no oracle and only the task's
-``demo_points`` expert episodes: how few demonstrations cloning needs). Every method is scored by greedy play on the same evaluation
-episodes (the same starts and seeds as ``pyrelrl eval`` and each domain's transfer figures).
+``demo_points`` expert episodes: how few demonstrations cloning needs). Every method is
+scored by greedy play on the same evaluation episodes (the same starts and seeds as
+``pyrelrl eval`` and each domain's transfer figures).
 Learners use sb3's defaults except ``n_steps`` (see :data:`TASKS`); torch on one CPU thread.
 
 Results accumulate per (domain, method, seed) in
@@ -437,7 +438,12 @@ MEASURED = {
     "(`reset(seed=episode_seed(1, j))`); every learner trains on 4 blocks. The raw twin is "
     "padded to 6 slots so that one network can be scored on 5 and 6 blocks.",
     "krk": "mate rate on 100 won 8x8 positions (`eval_positions(tb, 100, seed=1)`, drawn as KRK's "
-    "own evaluation draws them), optimal defence, 50 moves.",
+    "own evaluation draws them), optimal defence, 50 moves. Every variant of ours, and the "
+    "relational view's actions, include the hand-written fallback r-action 900001 "
+    "(`domains/krk/fallback.pl`), which alone mates 79% of these positions (84.2% of 1,000; "
+    "`pyrelrl train krk --set demonstrations.games=0 --set training.episodes=0`, then "
+    "`pyrelrl krk eval --positions 100 --seed 1`): with 5 expert games most r-states are "
+    "still the fallback's.",
     "robot": "each navigate task of the map once, sensor-noise seed = task index (one lap "
     "of the robot's own evaluation, seed 0); success = the goal within 1500 decisions. "
     "Ours' evaluation lets the route teacher answer where no r-action applies (as the "
