@@ -304,7 +304,8 @@ def ours_scores(domain: str, policy: Any, config: Any) -> dict[str, float]:
         out = {}
         for m in ("map1", "map2", "map3"):
             cfg = domain_config("robot", {"evaluation.map": m, "seed": config.seed})
-            out[m] = spec.evaluation(policy, cfg, seed=0)["success_rate"]
+            # No teacher: an unseen r-state ends the run, as it ends the PPO view's episode.
+            out[m] = spec.evaluation(policy, cfg, seed=0, teacher="none")["success_rate"]
         return out
     figures = spec.evaluate(policy, config, episodes=3, seed=1, progress=False)
     return {"w100": figures["pct_within_100ft"] / 100.0}
@@ -418,8 +419,10 @@ def run_command(args: argparse.Namespace) -> None:
             row = train_ours(
                 task, seed, Path(args.work), oracle=args.method == "ours", few_demos=few
             )
-            points = task.demo_points if few else task.ours_points
-            budget = {"points": list(points), "truncated": False}
+            if few:
+                budget = {"expert_episodes": list(task.demo_points), "truncated": False}
+            else:
+                budget = {"points": list(task.ours_points), "truncated": False}
         else:
             row = train_ppo(task, args.method, seed, steps)
             budget = {
@@ -446,8 +449,8 @@ MEASURED = {
     "still the fallback's.",
     "robot": "each navigate task of the map once, sensor-noise seed = task index (one lap "
     "of the robot's own evaluation, seed 0); success = the goal within 1500 decisions. "
-    "Ours' evaluation lets the route teacher answer where no r-action applies (as the "
-    "robot's evaluation does); the PPO view ends the episode there.",
+    "Ours is evaluated without a teacher (`--teacher none`): an r-state where no r-action "
+    "applies ends the run as a failure, as it ends the PPO view's episode.",
     "flight": "share of goals crossed within 100 ft, 3 flights of the 8-goal mission at "
     "turbulence 10 (the trial seeds of the flight's own evaluation, seed 1).",
 }
@@ -591,7 +594,12 @@ def _reach(to: dict[str, Any], seeds: int) -> str:
 
 
 def _budget(b: dict[str, Any]) -> str:
-    text = f"{b['steps']:,} steps" if "steps" in b else f"RL episodes {b['points']}"
+    if "steps" in b:
+        text = f"{b['steps']:,} steps"
+    elif "expert_episodes" in b:
+        text = f"expert episodes {b['expert_episodes']}, no RL"
+    else:
+        text = f"RL episodes {b['points']}"
     if b.get("truncated"):
         text += f" (TRUNCATED: planned {b['planned_steps']:,})"
     return text
