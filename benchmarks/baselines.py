@@ -190,10 +190,16 @@ def make_env(env_id: str, kwargs: dict[str, Any]) -> Any:
 
 def greedy_score(model: Any, env: Any, eval_set: EvalSet, normalize: Any) -> float:
     """Mean final ``info[score]`` of the model's deterministic play over the set's episodes."""
+    from pyrelrl.envs.gym import NoActionAtStart
+
     masked = hasattr(env.unwrapped, "action_masks")
     scores = []
     for seed, options in eval_set.episodes(env):
-        obs, info = env.reset(seed=seed, options=options)
+        try:
+            obs, info = env.reset(seed=seed, options=options)
+        except NoActionAtStart:  # a failure, as an unseen r-state is for ours
+            scores.append(0.0)
+            continue
         done = False
         while not done:
             x = normalize(obs) if normalize is not None else obs

@@ -15,6 +15,7 @@ from gymnasium import spaces  # noqa: E402
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 import pyrelrl.envs  # noqa: E402
+from pyrelrl.envs.gym import NoActionAtStart  # noqa: E402
 from pyrelrl.learn import Policy  # noqa: E402
 from pyrelrl.registry import get  # noqa: E402
 
@@ -129,3 +130,11 @@ def test_a_given_policy_brings_its_own_configuration():
         assert env.unwrapped.kinds == ("al", "el")
         assert env.unwrapped.env.turbulence == 5
         env.reset(seed=0)
+
+
+@needs("pyrelrl/RobotNavigate-v0")
+def test_a_start_without_an_r_action_is_named():
+    # map2's task 3 starts in an r-state the shipped navigate policy has no r-action for.
+    with gymnasium.make("pyrelrl/RobotNavigate-v0", map="map2") as env:
+        with pytest.raises(NoActionAtStart, match="start 3"):
+            env.reset(seed=3, options={"start": 3})

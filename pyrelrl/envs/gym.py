@@ -36,6 +36,11 @@ RESET_TRIES = 100
 """Random starts drawn before giving up on one where every driven kind has an r-action."""
 
 
+class NoActionAtStart(ValueError):
+    """The start given in ``reset(options={"start": ...})`` is an r-state where no r-action
+    applies: the episode cannot begin (an evaluation counts it as a failure)."""
+
+
 class RelationalGymEnv(gymnasium.Env):
     """Gymnasium ``Env`` driving ``kinds`` (default: all of ``env.kinds`` not in ``others``);
     other kinds act through the controllers of ``others`` (state term -> primitive action).
@@ -159,7 +164,7 @@ class RelationalGymEnv(gymnasium.Env):
             if not self._stuck():
                 return obs, {**info, "action_mask": self._mask_info()}
             if options and "start" in options:
-                raise ValueError(f"no r-action applies at the start {options['start']!r}")
+                raise NoActionAtStart(f"no r-action applies at the start {options['start']!r}")
             episode_seed = int(self.np_random.integers(2**31))
         raise RuntimeError(f"no start with an r-action for every kind in {RESET_TRIES} draws")
 
