@@ -456,7 +456,10 @@ MEASURED = {
     "robot": "each navigate task of the map once, sensor-noise seed = task index (one lap "
     "of the robot's own evaluation, seed 0); success = the goal within 1500 decisions. "
     "Ours is evaluated without a teacher (`--teacher none`): an r-state where no r-action "
-    "applies ends the run as a failure, as it ends the PPO view's episode.",
+    "applies ends the run as a failure, as it ends the PPO view's episode. The relational "
+    "view acts with the shipped navigate policy's r-actions, cloned from 15 traces and "
+    "taught during its 100 training episodes, which its episode count does not include. "
+    "The PPO budgets were cut to 20,000 steps (robot episodes last up to 1,500 steps).",
     "flight": "share of goals crossed within 100 ft, 3 flights of the 8-goal mission at "
     "turbulence 10 (the trial seeds of the flight's own evaluation, seed 1).",
 }
