@@ -461,7 +461,11 @@ MEASURED = {
     "taught during its 100 training episodes, which its episode count does not include. "
     "The PPO budgets were cut to 20,000 steps (robot episodes last up to 1,500 steps).",
     "flight": "share of goals crossed within 100 ft, 3 flights of the 8-goal mission at "
-    "turbulence 10 (the trial seeds of the flight's own evaluation, seed 1).",
+    "turbulence 10 (the trial seeds of the flight's own evaluation, seed 1). Ours is "
+    "`domains/flight/train.toml` (the compact rules: a documented deviation from the chapter's "
+    "features) with 0 RL episodes: 5 pilots' traces and exploration. The relational view "
+    "acts with the shipped compact policy's r-actions, which its episode count does not "
+    "include.",
 }
 """What each domain's success is, for the report."""
 
@@ -557,6 +561,11 @@ def ratios(
     return ratio, at_least
 
 
+def _times(x: float) -> str:
+    """A baseline's episodes over ours: below 1, the baseline needed fewer."""
+    return f"{x:.0f}x" if x >= 1 else f"{x:.2f}x (the baseline needed fewer)"
+
+
 def _fmt(x: float | None, pct: bool = True) -> str:
     if x is None:
         return "-"
@@ -648,7 +657,7 @@ def domain_lines(domain: str, rows: list[dict[str, Any]]) -> list[str]:
         for b in baselines:
             lv = _fmt(r["to"][b]["level"])
             if r["ratio"][b] is not None:
-                parts.append(f"{r['ratio'][b]:.0f}x to {LABELS[b]}'s final {lv}")
+                parts.append(f"{_times(r['ratio'][b])} to {LABELS[b]}'s final {lv}")
             if r["ratio_at_least"][b] is not None:
                 parts.append(
                     f"at least {r['ratio_at_least'][b]:.0f}x: {LABELS[b]} never reached "
