@@ -20,11 +20,11 @@ import numpy as np
 
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.learn.domain import Domain, RState
-from pyrelrl.learn.loop import RelationalEnv, offered, run_episode
+from pyrelrl.learn.evaluation import evaluate
+from pyrelrl.learn.loop import EpisodeResult, RelationalEnv, offered
 from pyrelrl.learn.model import TRACE_END, RModel, Tape, outcome_name, terminal
 from pyrelrl.learn.policy import GreedyAgent, Policy
 from pyrelrl.learn.seeding import Demonstrations
-from pyrelrl.learn.train import episode_rng, episode_seed
 from pyrelrl.progress import Progress
 
 Outcome = Callable[[Mapping[str, Any]], str]
@@ -113,25 +113,31 @@ def add_episodes(
     """Play ``episodes`` greedy episodes of ``policy`` (seeded as evaluation episodes of
     ``seed`` are) and count them into ``model``; returns how they ended."""
     outcomes: dict[str, int] = {}
-    bar = Progress(episodes, "model from episodes", enabled=progress)
-    for j in range(episodes):
-        agents = {k: RecordingGreedy(q) for k, q in policy.tables.items()}
-        result = run_episode(
-            env,
-            policy.domain,
-            agents,
-            episode_rng(seed, j),
-            seed=episode_seed(seed, j),
-            max_steps=max_steps,
-            no_action_reward=no_action_reward,
-            avoid_revisits=avoid_revisits,
-        )
+    made: list[dict[str, RecordingGreedy]] = []
+
+    def recording() -> dict[str, RecordingGreedy]:
+        made.append({k: RecordingGreedy(q) for k, q in policy.tables.items()})
+        return made[-1]
+
+    def count(_j: int, result: EpisodeResult) -> None:
         name = outcome(result.info)
         outcomes[name] = outcomes.get(name, 0) + 1
-        for k, agent in agents.items():
+        for k, agent in made.pop().items():
             agent.tape.commit(model.kind(k), name)
-        bar.update(1)
-    bar.close()
+
+    evaluate(
+        env,
+        policy,
+        episodes=episodes,
+        seed=seed,
+        avoid_revisits=avoid_revisits,
+        max_steps=max_steps,
+        no_action_reward=no_action_reward,
+        progress=progress,
+        label="model from episodes",
+        on_episode=count,
+        agents=recording,
+    )
     model.sources.append(
         f"{episodes} greedy episodes of the policy (evaluation seed {seed})"
         + (f", {label}" if label else "")

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from pyrelrl.learn.agents import Agent
 from pyrelrl.learn.domain import RState
 from pyrelrl.learn.loop import EpisodeResult, RelationalEnv, run_episode
 from pyrelrl.learn.policy import Policy
@@ -56,21 +57,23 @@ def evaluate(
     progress: bool = False,
     label: str = "evaluation",
     on_episode: Callable[[int, EpisodeResult], None] | None = None,
+    agents: Callable[[], Mapping[str, Agent]] | None = None,
 ) -> Evaluation:
     """Play ``episodes`` greedy episodes (or one per start of ``starts``, handed to
     ``env.reset(options={"start": ...})``); episode ``j`` is seeded like training episode
-    ``j`` of a run seeded with ``seed``. ``on_episode(j, result)`` runs after each."""
+    ``j`` of a run seeded with ``seed``. ``on_episode(j, result)`` runs after each.
+    ``agents()`` makes each episode's agents (default: the policy's greedy ones)."""
     if starts is None and episodes is None:
         raise ValueError("evaluate needs episodes or starts")
     n = len(starts) if starts is not None else int(episodes)  # type: ignore[arg-type]
     out = Evaluation()
     bar = Progress(n, label, enabled=progress)
     for j in range(n):
-        agents = policy.agents(record=record)
+        players = policy.agents(record=record) if agents is None else agents()
         result = run_episode(
             env,
             policy.domain,
-            agents,
+            players,
             episode_rng(seed, j),
             seed=episode_seed(seed, j),
             options=None if starts is None else {"start": starts[j]},
@@ -80,7 +83,7 @@ def evaluate(
         )
         out.rows.append(summarise(result, j))
         if record:
-            out.picks.append({k: a.picks for k, a in agents.items()})
+            out.picks.append({k: a.picks for k, a in players.items()})  # type: ignore[attr-defined]
         if keep_results:
             out.results.append(result)
         if on_episode is not None:
