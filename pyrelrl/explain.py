@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from pyrelrl.engine import Term, Var, qualified, show, t
+from pyrelrl.learn.config import CONFIG_FILE, LearningConfig
 from pyrelrl.learn.domain import RState
 from pyrelrl.learn.learned import entries_of
 from pyrelrl.learn.loop import offered
@@ -75,13 +76,15 @@ def load_model(policy: Policy) -> RModel:
 
 
 def gamma_of(folder: Path, kind: str) -> float:
-    """The discount the policy was trained with (``config.toml``; 0.9 when unknown)."""
-    path = folder / "config.toml"
+    """The discount the policy was trained with (``config.toml``, read without a schema so
+    that a policy of an unregistered domain explains too; the default one when unknown)."""
+    default = LearningConfig().gamma
+    path = folder / CONFIG_FILE
     if not path.is_file():
-        return 0.9
+        return default
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     learning = {**data.get("learning", {}), **data.get("agents", {}).get(kind, {})}
-    return float(learning.get("gamma", 0.9))
+    return float(learning.get("gamma", default))
 
 
 class Explainer:
