@@ -2,10 +2,12 @@
 
     scripts/run python benchmarks/flight.py [--steps N] [--out benchmarks/results/flight.json]
 
-Measures, in one process: (1) raw ``FGFDMExec.run()`` at 120 Hz, converted to 10 Hz agent
-steps (12 runs each); (2) ``FlightSim.step`` alone; (3) the full ``run_episode`` loop of the
-relational environment with BC r-actions (chapter rule set, Q(lambda) learning), timing the
-Prolog calls (r-state + applicable r-actions) separately; (4) the same with all 1,200 r-actions.
+Measures, in one process (per second of its CPU time, see ``clock``): (1) raw
+``FGFDMExec.run()`` at 120 Hz, converted to 10 Hz agent steps (12 runs each); (2)
+``FlightSim.step`` alone; (3) the full ``run_episode`` loop of the relational environment with
+BC r-actions (chapter rule set, Q(lambda) learning), timing the Prolog call (both kinds'
+r-states and applicable r-actions, one round trip) separately; (4) the same with all 1,200
+r-actions.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from pyrelrl.engine import get_prolog
+from pyrelrl.engine import Term, get_prolog
 from pyrelrl.flight.demonstrations import trace_frames
 from pyrelrl.flight.env import FlightEnv
 from pyrelrl.flight.mission import builtin_mission
@@ -27,6 +29,10 @@ from pyrelrl.flight.sim import FlightSim
 from pyrelrl.flight.terms import rules_path
 from pyrelrl.flight.traces import record_flight
 from pyrelrl.learn import Domain, QTable, clone, make_agent, run_episode
+
+# The process's CPU time, not the wall clock: on a machine shared with other jobs the wall
+# clock also counts the time this process waited for a core.
+clock = time.process_time
 
 
 def raw_jsbsim(steps: int) -> float:
@@ -36,10 +42,10 @@ def raw_jsbsim(steps: int) -> float:
     fdm = sim._fdm  # the bare FGFDMExec, trimmed and flying
     for _ in range(120):  # warm up
         fdm.run()
-    t0 = time.perf_counter()
+    t0 = clock()
     for _ in range(steps * 12):
         fdm.run()
-    return steps / (time.perf_counter() - t0)
+    return steps / (clock() - t0)
 
 
 def sim_only(steps: int) -> float:
@@ -50,12 +56,26 @@ def sim_only(steps: int) -> float:
     sim.reset(start, 10, 0)
     elapsed = 0.0
     for i in range(steps):
-        t0 = time.perf_counter()
+        t0 = clock()
         out = sim.step(0.0, 0.25)
-        elapsed += time.perf_counter() - t0
+        elapsed += clock() - t0
         if out.crashed:
             sim.reset(start, 10, i)
     return steps / elapsed
+
+
+def env_only(steps: int, kinds=("al", "el")) -> float:
+    """FlightEnv.step with a level stick and no Prolog or learning: the environment's own
+    cost (simulator, navigation, state term, rewards), the ceiling of any loop over it."""
+    env = FlightEnv(builtin_mission("eight_goals"), kinds, turbulence=10)
+    level = {k: Term("move_stick", "nil") for k in kinds}
+    env.reset(seed=0)
+    t0 = clock()
+    for i in range(steps):
+        _, _, terminated, truncated, _ = env.step(level)
+        if terminated or truncated:
+            env.reset(seed=i)
+    return steps / (clock() - t0)
 
 
 class TimedDomain:
@@ -70,9 +90,16 @@ class TimedDomain:
         return getattr(self.d, name)
 
     def rstate_and_actions(self, kind, state):
-        t0 = time.perf_counter()
+        t0 = clock()
         out = self.d.rstate_and_actions(kind, state)
-        self.seconds += time.perf_counter() - t0
+        self.seconds += clock() - t0
+        self.calls += 1
+        return out
+
+    def rstates_and_actions(self, kinds, state):
+        t0 = clock()
+        out = self.d.rstates_and_actions(kinds, state)
+        self.seconds += clock() - t0
         self.calls += 1
         return out
 
@@ -83,20 +110,20 @@ def env_loop(domain: Domain, steps: int, kinds=("al", "el")) -> dict[str, float]
     agents = {k: make_agent("qlambda", QTable(-1.0), lam=0.9) for k in kinds}
     done = 0
     episode = 0
-    t0 = time.perf_counter()
+    t0 = clock()
     while done < steps:
         res = run_episode(
             env, timed, agents, np.random.default_rng(episode), seed=episode, max_steps=steps - done
         )
         done += res.steps
         episode += 1
-    total = time.perf_counter() - t0
+    total = clock() - t0
     return {
         "steps": done,
         "episodes": episode,
         "steps_per_second": round(done / total, 1),
         "prolog_share": round(timed.seconds / total, 3),
-        "prolog_us_per_query": round(1e6 * timed.seconds / max(1, timed.calls), 1),
+        "prolog_us_per_call": round(1e6 * timed.seconds / max(1, timed.calls), 1),
     }
 
 
@@ -116,6 +143,7 @@ def main() -> None:
             "python": platform.python_version(),
             "raw_jsbsim_agent_steps_per_second": round(raw_jsbsim(args.steps), 1),
             "flightsim_steps_per_second": round(sim_only(args.steps), 1),
+            "env_only_steps_per_second": round(env_only(args.steps), 1),
             "env_bc": {"r_actions": n_bc, **env_loop(bc, args.steps)},
         }
     with Domain(rules_path(), prolog=prolog) as every:

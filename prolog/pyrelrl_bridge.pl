@@ -1,6 +1,7 @@
 :- module(pyrelrl_bridge,
           [ run/5,                      % +Goal, +Bindings, +Mode, +TimeLimit, -Result
             run_encoded/4,              % +EncGoal, +Mode, +TimeLimit, -EncResult
+            views_encoded/4,            % +EncState, +Domain, +Kinds, -Views
             load_checked/2,             % +File, -Result
             encode/2,                   % +Term, -Encoded
             decode/3                    % +Encoded, -Term, -Bindings
@@ -80,6 +81,18 @@ run_encoded(EncGoal, Mode, TimeLimit, EncResult) :-
     run(Goal, Bindings, ModeA, TimeLimit, Result),
     number_variables(Result),
     encode(Result, EncResult).
+
+%!  views_encoded(+EncState, +Domain, +Kinds, -Views) is det.
+%
+%   The learner's per-step call through janus: relrl:views/4 on the decoded ground state.
+%   Python calls it with janus's apply_once/3, which hands over the arguments and takes Views
+%   back without a query text to parse (about a fifth of the cost of a query_once/2 call).
+%   Views holds only integers and lists, which janus converts natively.
+
+views_encoded(EncState, M, Ks, Views) :-
+    empty_assoc(A0),
+    decode(EncState, S, A0, _),
+    relrl:views(M, Ks, S, Views).
 
 %!  number_variables(?Term) is det.
 %

@@ -3,6 +3,8 @@
             applicable/4,               % +Domain, +Kind, +State, -Applicable
             rstate_and_actions/5,       % +Domain, +Kind, +State, -RState, -Applicable
             view/6,                     % +Domain, +Kind, +State, -RStateNo, -Ids, -ActionNos
+            views/4,                    % +Domain, +Kinds, +State, -Views
+            view_answer/4,              % +No, -RStateNo, -Ids, -ActionNos
             interned/2,                 % ?No, ?Term
             induce/5,                   % +Domain, +Kind, +State, +Action, -Result
             induce_text/5,              % +Domain, +Kind, +State, +Action, -Result
@@ -131,7 +133,11 @@ applicable(M, K, S, Applicable) :-
     applicable_in(M, K, S, RS, Applicable).
 
 applicable_in(M, K, S, RS, Applicable) :-
-    lookup(M, K, S, RS, _, Q),
+    compiled(M, K),
+    applicable_compiled(M, K, S, RS, Applicable).
+
+applicable_compiled(M, K, S, RS, Applicable) :-
+    lookup_compiled(M, K, S, RS, _, Q),
     findall(Id-A, solution(Q, [], Id, A), Pairs0),
     sort(Pairs0, Pairs),
     group_pairs_by_key(Pairs, Applicable).
@@ -142,8 +148,11 @@ applicable_in(M, K, S, RS, Applicable) :-
 %   and, when an indexed postcondition r-action needs it, the table of the moves that unify
 %   with Pattern, each with its post signature.
 
-lookup(M, K, S, RS, Pattern, q(M, K, S, RS, H, Moves)) :-
+lookup(M, K, S, RS, Pattern, Q) :-
     compiled(M, K),
+    lookup_compiled(M, K, S, RS, Pattern, Q).
+
+lookup_compiled(M, K, S, RS, Pattern, q(M, K, S, RS, H, Moves)) :-
     term_hash(RS, H),
     move_table(M, K, S, RS, H, Pattern, Moves).
 
@@ -290,10 +299,18 @@ run_rest(rest5(S, A, _, Goal), M, S, A) :-
 %     post_exact_(Hash, M, K, Pre, Id, G, T) other postcondition forms: T has the required
 %     post_subset_(M, K, Pre, Id, G, T)      values and a variable for every other one
 %     compiled_gen_(M, K, Generation)        the database generation indexed
+%     rstate_determined_(M, K)               every r-action of Kind is an exact_/subset_
+%                                            row without Rest: what applies in a state
+%                                            follows from its r-state alone
+%     view_memo_(Hash, M, K, RS, No)         the number of views/4's answer for r-state
+%                                            RS of such a kind
+%     view_answer_(No, M, K, RNo, Ids, ActionNos)
+%                                            that answer (view_answer/4)
 %     next_id_(M, K, Generation, Id)         the next free id of Kind at Generation
 
 :- dynamic exact_/6, subset_/5, general_/4, sig_/7, sig_rstate_/4, sig_test_/4,
-           post_exact_/7, post_subset_/6, compiled_gen_/3, next_id_/4.
+           post_exact_/7, post_subset_/6, compiled_gen_/3, next_id_/4,
+           rstate_determined_/2, view_memo_/5, view_answer_/6.
 
 compiled(M, K) :-
     generation(M, Gen),
@@ -334,6 +351,8 @@ compile_kind(M, K, Gen) :-
     retractall(post_exact_(_, M, K, _, _, _, _)),
     retractall(post_subset_(M, K, _, _, _, _)),
     retractall(compiled_gen_(M, K, _)),
+    retractall(rstate_determined_(M, K)),
+    forget_views(M, K),
     kind_info(M, K, Info),
     (   current_predicate(M:r_action/4)
     ->  forall(clause(M:r_action(Id, K, S, A), Body),
@@ -345,7 +364,30 @@ compile_kind(M, K, Gen) :-
                index_clause(Info, M, K, r_action(Id, K, S, A, S2), Body))
     ;   true
     ),
+    (   rstate_determined(M, K)
+    ->  assertz(rstate_determined_(M, K))
+    ;   true
+    ),
     assertz(compiled_gen_(M, K, Gen)).
+
+% No row of Kind (of r-action Id) runs code on the state itself or needs its moves.
+rstate_determined(M, K) :-
+    rstate_determined_id(M, K, _).
+
+rstate_determined_id(M, K, Id) :-
+    \+ general_(M, K, Id, _),
+    \+ sig_(_, M, K, Id, _, _, _),
+    \+ sig_test_(M, K, Id, _),
+    \+ post_exact_(_, M, K, _, Id, _, _),
+    \+ post_subset_(M, K, _, Id, _, _),
+    \+ ( exact_(_, M, K, _, Id, Rest), \+ no_rest(Rest) ),
+    \+ ( subset_(M, K, _, Id, Rest), \+ no_rest(Rest) ).
+
+no_rest(rest4(_, _, true)).
+
+forget_views(M, K) :-
+    retractall(view_memo_(_, M, K, _, _)),
+    retractall(view_answer_(_, M, K, _, _, _)).
 
 kind_info(M, K, info(Fs, PFs)) :-
     findall(F, M:feature(K, F), Fs0),
@@ -520,7 +562,15 @@ add_r_action(M, K, Clause) :-
            (   (   K1 == K
                ->  clause(M:Head, Body, Ref),
                    kind_info(M, K, Info),
-                   index_clause(Info, M, K, Head, Body)
+                   index_clause(Info, M, K, Head, Body),
+                   % The new r-action may apply in r-states answered before.
+                   forget_views(M, K),
+                   (   rstate_determined_(M, K),
+                       arg(1, Head, Id),
+                       \+ rstate_determined_id(M, K, Id)
+                   ->  retractall(rstate_determined_(M, K))
+                   ;   true
+                   )
                ;   true
                ),
                assertz(compiled_gen_(M, K1, Gen))
@@ -589,10 +639,54 @@ rstate_and_actions(M, K, S, RState, Applicable) :-
 %   much faster than terms and the caller decodes each number once.
 
 view(M, K, S, RNo, Ids, ActionNos) :-
-    rstate_and_actions(M, K, S, RS, App),
+    kind_view(M, S, K, View),
+    (   integer(View)
+    ->  view_answer(View, RNo, Ids, ActionNos)
+    ;   View = [RNo, Ids, ActionNos]
+    ).
+
+%!  views(+Domain, +Kinds, +State, -Views) is det.
+%
+%   view/6 for every kind in Kinds on the same State, in the order of Kinds: one bridge
+%   round trip per step for a domain with several controllers (flight's aileron and
+%   elevator). Each element of Views is [RStateNo, Ids, ActionNos] or, for a kind whose
+%   r-actions test the r-state alone, the number of that answer: the same r-state recurs
+%   at most steps, and a caller that keeps the answers it has seen (view_answer/4 gives
+%   them) then receives a single integer.
+
+views(M, Ks, S, Views) :-
+    maplist(kind_view(M, S), Ks, Views).
+
+kind_view(M, S, K, View) :-
+    rstate(M, K, S, RS),
+    compiled(M, K),
+    (   rstate_determined_(M, K)
+    ->  term_hash(RS, H),
+        (   view_memo_(H, M, K, RS, N)
+        ->  View = N
+        ;   numbered_view(M, K, S, RS, RNo, Ids, ActionNos),
+            flag(relrl_answers, N, N + 1),
+            assertz(view_memo_(H, M, K, RS, N)),
+            assertz(view_answer_(N, M, K, RNo, Ids, ActionNos)),
+            View = N
+        )
+    ;   numbered_view(M, K, S, RS, RNo, Ids, ActionNos),
+        View = [RNo, Ids, ActionNos]
+    ).
+
+numbered_view(M, K, S, RS, RNo, Ids, ActionNos) :-
+    applicable_compiled(M, K, S, RS, App),
     intern(RS, RNo),
     pairs_keys_values(App, Ids, Actions),
     maplist(maplist(intern), Actions, ActionNos).
+
+%!  view_answer(+No, -RStateNo, -Ids, -ActionNos) is semidet.
+%
+%   The answer that views/4 numbered No; fails once the r-actions of its kind changed (a
+%   new views/4 call then numbers the new answer).
+
+view_answer(N, RNo, Ids, ActionNos) :-
+    view_answer_(N, _, _, RNo, Ids, ActionNos).
 
 :- dynamic interned_/3.
 

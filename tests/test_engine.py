@@ -162,3 +162,27 @@ def test_a_copied_module_replaces_the_original(prolog, backend, tmp_path: Path):
         rules.write_text(f":- module(copied_{backend}, [v/1]).\nv({i}).\n")
         prolog.consult(rules)
         assert prolog.query_once(t(":", f"copied_{backend}", t("v", X))) == {"X": i}
+
+
+def _lookups(table: dict) -> list:
+    """In a fresh process (another str hash seed): find the entries by equal new keys."""
+    from pyrelrl.learn.domain import HashedRState
+
+    relations = (Term("dist", "far"), Term("orient", "left"))
+    return [table.get(Term("f", "a", [1, 2])), table.get((HashedRState(relations), 3))]
+
+
+def test_cached_hashes_are_rebuilt_in_another_process():
+    """Term and HashedRState keep their hash; a pickled one must not carry it along, since a
+    str hashes differently in every process."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    from pyrelrl.learn.domain import HashedRState
+
+    relations = (Term("dist", "far"), Term("orient", "left"))
+    rstate = HashedRState(relations)
+    assert rstate == relations and hash(rstate) == hash(relations)
+    table = {Term("f", "a", [1, 2]): "term", (rstate, 3): "pair"}
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        assert pool.submit(_lookups, table).result() == ["term", "pair"]

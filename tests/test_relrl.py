@@ -239,11 +239,13 @@ def _check_every_state(toy, prolog) -> None:
             for gx, gy in ((3, 3), (0, 5)):
                 s = grid(x, y, gx, gy)
                 naive = _naive(prolog, toy.module, s)
+                both = toy.rstates_and_actions(("nav", "navp"), s)  # one round trip
                 for kind in ("nav", "navp"):
                     got = {i: set(v) for i, v in toy.applicable(kind, s).items()}
                     assert got == naive[kind], (kind, s)
-                    _, app = toy.rstate_and_actions(kind, s)
+                    rs, app = toy.rstate_and_actions(kind, s)
                     assert {i: set(v) for i, v in app.items()} == naive[kind], (kind, s)
+                    assert both[kind] == (rs, app), (kind, s)
 
 
 def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
@@ -298,6 +300,29 @@ def test_precondition_index_answers_like_calling_every_clause(toy, prolog):
     finally:
         for fact in declarations:
             prolog.retract(fact, module=toy.module)
+
+
+def test_memoised_answers_follow_every_change_of_the_r_actions(toy, prolog):
+    """view/6 keeps the numbered answer per r-state for a kind whose r-actions test the
+    r-state alone (nav); a new r-action, or one whose body also tests the state itself,
+    must show at once."""
+    s, near = grid(1, 4, 3, 3), grid(0, 4, 3, 3)  # different states, one r-state
+    assert toy.rstate("nav", s) == toy.rstate("nav", near)
+    assert toy.rstates_and_actions(("nav", "navp"), s)["nav"][1] == {}
+    north = toy.induce("nav", s, move("north")).id
+    assert toy.rstates_and_actions(("nav", "navp"), near)["nav"][1] == {north: [move("north")]}
+    east = toy.induce("nav", near, move("east")).id
+    assert toy.rstates_and_actions(("nav", "navp"), s)["nav"][1] == {
+        north: [move("north")],
+        east: [move("east")],
+    }
+    # A body that tests the state beyond its r-state: the memo must not answer for it.
+    S = Var("S")
+    only_x1 = t(":-", t("r_action", 77, "nav", S, move("south")), t("arg", 1, S, 1))
+    prolog.assertz(only_x1, module=toy.module)
+    assert 77 in toy.rstates_and_actions(("nav", "navp"), s)["nav"][1]
+    assert 77 not in toy.rstates_and_actions(("nav", "navp"), grid(2, 4, 3, 3))["nav"][1]
+    assert toy.rstate("nav", grid(2, 4, 3, 3)) == toy.rstate("nav", s)
 
 
 def test_fallbacks_are_offered_but_never_cover(toy, prolog):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Protocol
+from typing import Any, Protocol
 
 from pyrelrl.engine.terms import PlValue
 
@@ -17,8 +17,7 @@ class Backend(Protocol):
         ``pyrelrl_bridge:run/5``: ``ok(Bindings)``, ``fail`` or ``exception(E, Text)``."""
         ...
 
-    def view(
-        self, domain: str, kind: str, state: PlValue
-    ) -> tuple[int, list[int], list[list[int]]]:
-        """``relrl:view/6`` directly; raise ``FastPathError`` when it does not succeed."""
+    def views(self, domain: str, kinds: list[str], state: PlValue) -> list[Any]:
+        """``relrl:views/4``'s Views directly; raise ``FastPathError`` when it does not
+        succeed."""
         ...

@@ -9,7 +9,9 @@ from pyrelrl.engine.terms import PlValue, String, Term, Var
 # Constant query texts: only the bindings carry data. Variables starting with an underscore
 # are not sent back by janus (they may be compound terms, which it cannot convert).
 _RUN = "pyrelrl_bridge:run_encoded(G, M, L, R)"
-_VIEW = "pyrelrl_bridge:decode(SE, _S, _), relrl:view(D, K, _S, R, I, A)"
+
+
+_NUMBERS = (int, float)
 
 
 def encode(value: PlValue) -> Any:
@@ -27,7 +29,9 @@ def encode(value: PlValue) -> Any:
     if isinstance(value, Term):
         if not value.args:
             return value.name
-        return ("$t", value.name, [encode(a) for a in value.args])
+        # Numbers pass as they are (exact types: a bool is an atom); state terms are mostly
+        # numbers, and this is on the learner's per-step path.
+        return ("$t", value.name, [a if type(a) in _NUMBERS else encode(a) for a in value.args])
     if isinstance(value, list | tuple):
         return [encode(v) for v in value]
     raise TypeError(f"cannot pass {type(value).__name__} {value!r} to Prolog")
@@ -46,7 +50,7 @@ def _decode(value: Any) -> PlValue:
     if cls is tuple:
         tag = value[0]
         if tag == "$t":
-            return Term._raw(value[1], tuple([_decode_arg(a) for a in value[2]]))
+            return Term.from_args(value[1], tuple([_decode_arg(a) for a in value[2]]))
         if tag == "$s":
             return String(value[1])
         if tag == "$v":
@@ -80,19 +84,20 @@ class JanusBackend:
         result = self._janus.query_once(_RUN, {"G": encode(goal), "M": mode, "L": time_limit})
         return decode(result["R"])
 
-    def view(
-        self, domain: str, kind: str, state: PlValue
-    ) -> tuple[int, list[int], list[list[int]]]:
-        """``relrl:view/6`` without the generic wrapper (the learner's hot path). Raises
-        :class:`FastPathError` on failure or exception; the caller then repeats the call
-        through :meth:`run` to get the translated error."""
+    def views(self, domain: str, kinds: list[str], state: PlValue) -> list[Any]:
+        """``relrl:views/4`` without the generic wrapper (the learner's hot path), through
+        janus's ``apply_once``, which parses no query text. Raises :class:`FastPathError` on
+        failure or exception; the caller then repeats the call through :meth:`run` to get
+        the translated error."""
         try:
-            res = self._janus.query_once(_VIEW, {"SE": encode(state), "D": domain, "K": kind})
+            rows = self._janus.apply_once(
+                "pyrelrl_bridge", "views_encoded", encode(state), domain, kinds, fail=None
+            )
         except self._janus.PrologError as e:
             raise FastPathError(str(e)) from None
-        if not res["truth"]:
-            raise FastPathError("relrl:view/6 failed")
-        return res["R"], res["I"], res["A"]
+        if rows is None:
+            raise FastPathError("relrl:views/4 failed")
+        return list(rows)
 
 
 class FastPathError(Exception):

@@ -158,24 +158,26 @@ class Prolog:
         """Remove the first clause that unifies with ``clause``; False when there is none."""
         return self.query_once(t("retract", self._goal(clause, module))) is not None
 
-    def view(
-        self, domain: str, kind: str, state: PlValue, *, timeout: float | None = None
-    ) -> tuple[int, list[int], list[list[int]]]:
-        """``relrl:view(Domain, Kind, State, RStateNo, Ids, ActionNos)``: the per-step call of
-        a learner, through each backend's fast path (errors are re-raised as usual)."""
+    def views(
+        self, domain: str, kinds: list[str], state: PlValue, *, timeout: float | None = None
+    ) -> list[Any]:
+        """``relrl:views(Domain, Kinds, State, Views)``: the per-step call of a learner, one
+        round trip for every kind, through each backend's fast path (errors are re-raised
+        as usual). Each element is ``[RStateNo, Ids, ActionNos]`` or the number of an
+        answer (``relrl:view_answer/4``)."""
         from pyrelrl.engine.janus_backend import FastPathError
 
         self._check_thread()
-        goal = qualified("relrl", t("view", domain, kind, state, Var("R"), Var("I"), Var("A")))
         if not timeout:
             try:
-                return self._backend.view(domain, kind, state)
+                return self._backend.views(domain, kinds, state)
             except FastPathError:
                 pass  # run it again through the generic path, which translates the error
+        goal = qualified("relrl", t("views", domain, list(kinds), state, Var("V")))
         res = self._call_once(goal, timeout or 0)
         if res is None:
-            raise PrologError(f"relrl:view/6 failed for {show(state)}")
-        return res["R"], res["I"], res["A"]
+            raise PrologError(f"relrl:views/4 failed for {show(state)}")
+        return list(res["V"])
 
     @staticmethod
     def _goal(goal: PlValue, module: str | None) -> PlValue:

@@ -81,7 +81,7 @@ class PyswipBackend:
 
         self._c = _CApi(pyswip.core._lib)
         self._run = self._c.predicate(b"run", 5, b"pyrelrl_bridge")
-        self._view = self._c.predicate(b"view", 6, b"relrl")
+        self._views = self._c.predicate(b"views", 4, b"relrl")
         self._functors: dict[tuple[str, int], int] = {}
         self._owner = threading.get_ident()
 
@@ -198,25 +198,23 @@ class PyswipBackend:
         raise TypeError(f"unsupported Prolog term type {kind} in a result")
 
     # -- running --------------------------------------------------------------------------
-    def view(
-        self, domain: str, kind: str, state: PlValue
-    ) -> tuple[int, list[int], list[list[int]]]:
-        """``relrl:view/6`` called directly (the learner's hot path); see the janus backend."""
+    def views(self, domain: str, kinds: list[str], state: PlValue) -> list[Any]:
+        """``relrl:views/4`` called directly (the learner's hot path); see the janus backend."""
         from pyrelrl.engine.janus_backend import FastPathError
 
         c = self._c
         fid = c.open_frame()
         try:
-            args = c.new_term_refs(6)
+            args = c.new_term_refs(4)
             variables: dict[str, int] = {}
             self._put(args, domain, variables)
-            self._put(args + 1, kind, variables)
+            self._put(args + 1, kinds, variables)
             self._put(args + 2, state, variables)
-            qid = c.open_query(None, _Q_NODEBUG | _Q_CATCH_EXCEPTION, self._view, args)
+            qid = c.open_query(None, _Q_NODEBUG | _Q_CATCH_EXCEPTION, self._views, args)
             try:
                 if not c.next_solution(qid):
-                    raise FastPathError("relrl:view/6 failed or raised")
-                return self._get(args + 3), self._get(args + 4), self._get(args + 5)
+                    raise FastPathError("relrl:views/4 failed or raised")
+                return list(self._get(args + 3))
             finally:
                 c.cut_query(qid)
         finally:

@@ -7,7 +7,7 @@ Python ``str`` is a Prolog atom, :class:`String` a Prolog string, :class:`Term` 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, TypeAlias
 
 
@@ -40,18 +40,32 @@ class Term:
 
     name: str
     args: tuple[Any, ...]
+    # Computed once: r-states (tuples of terms) key the Q-table and the eligibility traces,
+    # which hash them several times per step.
+    _hash: int = field(init=False, repr=False, compare=False)
 
     def __init__(self, name: str, *args: Any) -> None:
+        frozen = tuple(_freeze(a) for a in args)
         object.__setattr__(self, "name", name)
-        object.__setattr__(self, "args", tuple(_freeze(a) for a in args))
+        object.__setattr__(self, "args", frozen)
+        object.__setattr__(self, "_hash", hash((name, frozen)))
 
     @classmethod
-    def _raw(cls, name: str, args: tuple[Any, ...]) -> Term:
-        """Build without freezing ``args`` (the caller guarantees they are hashable)."""
+    def from_args(cls, name: str, args: tuple[Any, ...]) -> Term:
+        """The term ``name(*args)`` from a tuple of hashable arguments, taken as it is (no
+        list to freeze): the fast way for state terms built at every step."""
         term = object.__new__(cls)
         object.__setattr__(term, "name", name)
         object.__setattr__(term, "args", args)
+        object.__setattr__(term, "_hash", hash((name, args)))
         return term
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # The hash of a str differs between processes: rebuild it where the term arrives.
+        return (Term.from_args, (self.name, self.args))
 
     @property
     def arity(self) -> int:

@@ -28,7 +28,7 @@ import math
 import os
 import sys
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -101,7 +101,8 @@ class Reading:
 
     def as_dict(self) -> dict[str, float]:
         """Field name -> value, in declaration order."""
-        return asdict(self)
+        # vars() holds exactly the fields, in order; asdict() would deep-copy every float.
+        return dict(vars(self))
 
 
 READING_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(Reading))
@@ -244,6 +245,19 @@ class FlightSim:
         if not fdm.load_model(self.aircraft):
             raise ConfigError(f"JSBSim could not load aircraft '{self.aircraft}'")
         fdm.set_dt(1.0 / self.sim_hz)
+        # Property nodes written at every control step: a node's setter costs a seventh of
+        # fdm[name] = value, which looks the name up each time.
+        pm = fdm.get_property_manager()
+        self._aileron, self._elevator, *self._gust = (
+            pm.get_node(name)
+            for name in (
+                "fcs/aileron-cmd-norm",
+                "fcs/elevator-cmd-norm",
+                "atmosphere/gust-north-fps",
+                "atmosphere/gust-east-fps",
+                "atmosphere/gust-down-fps",
+            )
+        )
         return fdm
 
     def _set_engine_and_config(self, throttle: float) -> None:
@@ -295,8 +309,8 @@ class FlightSim:
         x = float(stick_x) if math.isfinite(stick_x) else 0.0
         y = float(stick_y) if math.isfinite(stick_y) else Y_NEUTRAL
         aileron, elevator = stick_to_surfaces(x, y, self.trim_elevator)
-        fdm["fcs/aileron-cmd-norm"] = aileron
-        fdm["fcs/elevator-cmd-norm"] = elevator
+        self._aileron.set_double_value(aileron)
+        self._elevator.set_double_value(elevator)
         self._draw_gusts()
         reason = ""
         try:
@@ -320,14 +334,17 @@ class FlightSim:
 
     def _draw_gusts(self) -> None:
         level = self.turbulence / MAX_TURBULENCE
-        fdm = self._fdm
         if level == 0:
             return
-        radius = MAX_GUST_HORIZONTAL_FPS * level * math.sqrt(self._rng.random())
-        angle = 2 * math.pi * self._rng.random()
-        fdm["atmosphere/gust-north-fps"] = radius * math.cos(angle)
-        fdm["atmosphere/gust-east-fps"] = radius * math.sin(angle)
-        fdm["atmosphere/gust-down-fps"] = MAX_GUST_VERTICAL_FPS * level * self._rng.uniform(-1, 1)
+        # One draw of three doubles: the same numbers as random(), random(), uniform(-1, 1)
+        # (numpy's uniform is low + (high - low) * the next double), at a third of the cost.
+        u_radius, u_angle, u_down = self._rng.random(3).tolist()
+        radius = MAX_GUST_HORIZONTAL_FPS * level * math.sqrt(u_radius)
+        angle = 2 * math.pi * u_angle
+        north, east, down = self._gust
+        north.set_double_value(radius * math.cos(angle))
+        east.set_double_value(radius * math.sin(angle))
+        down.set_double_value(MAX_GUST_VERTICAL_FPS * level * (-1.0 + 2.0 * u_down))
 
     def gusts(self) -> tuple[float, float, float]:
         """Current air-mass offset (north, east, down) in ft/s."""
@@ -339,8 +356,7 @@ class FlightSim:
         )
 
     def _crash_check(self, r: Reading) -> str:
-        values = r.as_dict().values()
-        if not all(math.isfinite(v) for v in values):
+        if not all(map(math.isfinite, vars(r).values())):
             return "non-finite state"
         if r.alt_ft < self.floor_ft:
             return f"altitude {r.alt_ft:.0f} ft below floor {self.floor_ft:.0f} ft"

@@ -133,8 +133,8 @@ class StateBuilder:
         trend = 0.0 if self._prev_elev is None or goal != self._goal else elev - self._prev_elev
         self._prev_elev, self._goal = elev, goal
         bank_err = compact_bank_error(f) if self.path else f["bank_error_deg"]
-        return Term(
-            "flight",
+        # Numbers only, so nothing to freeze: built at every control step.
+        args = (
             f["distance_ft"],
             elev,
             f["orientation_deg"],
@@ -143,3 +143,4 @@ class StateBuilder:
             bank_err,
             trend,
         )
+        return Term.from_args("flight", args)

@@ -11,6 +11,7 @@ instantiations uniformly at random (chapter Algorithm 1). All learners share one
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -147,8 +148,13 @@ class WatkinsQLambda:
             delta = target - self.q[s, a]
             self._e[(s, a)] = 1.0
             decay = self.gamma * self.lam if greedy else 0.0
+            # The table's dict directly: one lookup per traced pair instead of three.
+            values, initial, step = self.q.values, self.q.initial, self.alpha * delta
             for key, e in list(self._e.items()):
-                self.q[key] = self.q[key] + self.alpha * delta * e
+                value = values.get(key, initial) + step * e
+                if not math.isfinite(value):
+                    raise ValueError(f"non-finite Q-value {value} for {key}")
+                values[key] = value
                 e *= decay
                 if e < self.trace_cutoff:
                     del self._e[key]

@@ -16,6 +16,7 @@ from typing import Any
 
 from pyrelrl.engine import (
     Prolog,
+    PrologError,
     PrologLoadError,
     Term,
     Var,
@@ -30,6 +31,31 @@ from pyrelrl.learn import open_domains
 from pyrelrl.learn.learned import LearnedFile, entries_of
 
 RState = tuple[Any, ...]
+
+
+class HashedRState(tuple):
+    """An r-state that computes its hash once.
+
+    The Q-table and the eligibility traces hash an (r-state, id) pair several times per
+    step; a plain tuple would hash each of its relations every time. Equal to (and hashing
+    like) the plain tuple of the same relations, so either finds the other's entries.
+    """
+
+    _hash: int
+
+    def __new__(cls, relations: Iterable[Any]) -> HashedRState:
+        self = super().__new__(cls, relations)
+        self._hash = tuple.__hash__(self)
+        return self
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # A str's hash differs between processes: recompute it where the r-state arrives.
+        return (HashedRState, (tuple(self),))
+
+
 """An r-state: the sorted tuple of ground ``feature(value)`` terms."""
 
 
@@ -97,6 +123,7 @@ class Domain:
         self.calls = 0  # r-state + applicable evaluations in Prolog (cache misses)
         self._cache: dict[Any, tuple[RState, dict[int, list[Any]]]] = {}
         self._interned: dict[int, Any] = {}  # relrl's per-process numbering of ground terms
+        self._answers: dict[int, tuple[RState, dict[int, list[Any]]]] = {}  # view_answer/4
         problems = self.prolog.query_once(_rel("check_domain", module, Var("P")))
         if problems and problems["P"]:
             raise PrologLoadError(
@@ -250,20 +277,48 @@ class Domain:
             if hit is not None:
                 return hit
         self.calls += 1
-        r, ids, actions = self.prolog.view(self.module, kind, state, timeout=self.feature_timeout)
+        [row] = self.prolog.views(self.module, [kind], state, timeout=self.feature_timeout)
+        answer = self._decoded(row)
+        if key is not None:
+            self._remember(key, answer)
+        return answer
+
+    def _remember(self, key: Any, answer: tuple[RState, dict[int, list[Any]]]) -> None:
+        """Keep ``answer`` in the answer cache (the oldest one goes when it is full)."""
+        cache = self._cache
+        if len(cache) >= self.cache_size:
+            del cache[next(iter(cache))]
+        cache[key] = answer
+
+    def rstates_and_actions(
+        self, kinds: Sequence[str], state: Any
+    ) -> dict[str, tuple[RState, dict[int, list[Any]]]]:
+        """:meth:`rstate_and_actions` of every kind in ``kinds`` on one state, in one Prolog
+        call (the episode loop's per-step call when a domain has several controllers)."""
+        if self.cache_size or len(kinds) == 1:
+            return {k: self.rstate_and_actions(k, state) for k in kinds}
+        self.calls += len(kinds)
+        rows = self.prolog.views(self.module, list(kinds), state, timeout=self.feature_timeout)
+        return {k: self._decoded(row) for k, row in zip(kinds, rows, strict=True)}
+
+    def _decoded(self, row: Any) -> tuple[RState, dict[int, list[Any]]]:
+        """An element of ``relrl:views/4``'s answer with its numbers replaced by terms."""
+        if type(row) is int:  # a numbered answer: decoded once, then shared
+            hit = self._answers.get(row)
+            if hit is None:
+                res = self.prolog.query_once(_rel("view_answer", row, Var("R"), Var("I"), Var("A")))
+                if res is None:
+                    raise PrologError(f"relrl:view_answer/4 has no answer {row}")
+                hit = self._answers[row] = self._decoded([res["R"], res["I"], res["A"]])
+            return hit
+        r, ids, actions = row
         interned = self._interned
         if r not in interned or any(n not in interned for ns in actions for n in ns):
             self._fetch_interned({r, *(n for ns in actions for n in ns)} - interned.keys())
-        answer = (
+        return (
             interned[r],
             {i: [interned[n] for n in ns] for i, ns in zip(ids, actions, strict=True)},
         )
-        if key is not None:
-            cache = self._cache
-            if len(cache) >= self.cache_size:
-                del cache[next(iter(cache))]
-            cache[key] = answer
-        return answer
 
     def _fetch_interned(self, numbers: set[int]) -> None:
         rows = self.prolog.query_all(
@@ -271,7 +326,10 @@ class Domain:
         )
         for row in rows:
             value = row["T"]
-            self._interned[row["N"]] = to_key(value) if isinstance(value, list) else value
+            # Numbered lists are r-states (sorted relations); anything else is an action.
+            self._interned[row["N"]] = (
+                HashedRState(to_key(value)) if isinstance(value, list | tuple) else value
+            )
 
     def applicable(self, kind: str, state: Any) -> dict[int, list[Any]]:
         """Applicable r-action ids of ``kind`` in ``state`` with their instantiations."""

@@ -93,6 +93,8 @@ def offered(
     instance leads back and a last resort has one that does not. When everything leads back
     nothing is dropped: looping is better than stopping.
     """
+    if revisits is None and not last_resorts:
+        return app
     regular = {i: v for i, v in app.items() if i not in last_resorts}
     if revisits is None:
         return regular or app
@@ -148,8 +150,7 @@ def run_episode(
     state, info = env.reset(seed=seed) if options is None else env.reset(seed=seed, options=options)
     chosen: dict[str, int] = {}
     views: dict[str, tuple[RState, dict[int, list[Any]]]] = {}
-    for k in kinds:
-        view = _view(domain, k, state, teacher, out, provenance, 0)
+    for k, view in _views(domain, kinds, state, teacher, out, provenance, 0).items():
         views[k] = _offer(env, domain, k, view, avoid_revisits)
         s, app = views[k]
         if app:
@@ -172,8 +173,9 @@ def run_episode(
         stop = terminated or truncated
         next_views = {}
         if not terminated:
-            for k in kinds:
-                view = _view(domain, k, state, teacher, out, provenance, out.steps)
+            for k, view in _views(
+                domain, kinds, state, teacher, out, provenance, out.steps
+            ).items():
                 next_views[k] = _offer(env, domain, k, view, avoid_revisits)
         stuck = [k for k in kinds if not terminated and not next_views[k][1]]
         for k in kinds:
@@ -217,18 +219,34 @@ def _offer(
     return s, offered(app, domain.last_resorts(), revisits)
 
 
-def _view(
+def _views(
     domain: Domain,
-    kind: str,
+    kinds: tuple[str, ...],
     state: Any,
     teacher: Teacher | None,
     out: EpisodeResult,
     provenance: str,
     step: int,
-) -> tuple[RState, dict[int, list[Any]]]:
-    s, app = domain.rstate_and_actions(kind, state)
+) -> dict[str, tuple[RState, dict[int, list[Any]]]]:
+    """Every kind's r-state and applicable r-actions in one Prolog call, then the teacher's
+    say per kind (inducing for one kind never changes another kind's r-actions)."""
+    answers = domain.rstates_and_actions(kinds, state)
     if teacher is None:
-        return s, app
+        return answers
+    return {k: _taught(domain, k, state, answers[k], teacher, out, provenance, step) for k in kinds}
+
+
+def _taught(
+    domain: Domain,
+    kind: str,
+    state: Any,
+    answer: tuple[RState, dict[int, list[Any]]],
+    teacher: Teacher,
+    out: EpisodeResult,
+    provenance: str,
+    step: int,
+) -> tuple[RState, dict[int, list[Any]]]:
+    s, app = answer
     advice = teacher.advise(kind, state, s, app)
     if advice is None:
         return s, app

@@ -32,11 +32,13 @@ class QTable:
 
     def max(self, s: RState, ids: Iterable[int]) -> float:
         """max over ``ids`` of Q(s, id); the initial value when ``ids`` is empty."""
-        return max((self[s, a] for a in ids), default=self.initial)
+        get, initial = self.values.get, self.initial
+        return max([get((s, a), initial) for a in ids], default=initial)
 
     def greedy(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
         """The best id in ``s`` among ``ids``; ties broken uniformly at random."""
-        qs = [self[s, a] for a in ids]
+        get, initial = self.values.get, self.initial
+        qs = [get((s, a), initial) for a in ids]
         best = max(qs)
         tied = [a for a, q in zip(ids, qs, strict=True) if q == best]
         return tied[0] if len(tied) == 1 else tied[int(rng.integers(len(tied)))]

@@ -78,6 +78,23 @@ def test_turbulence_bounds(level: int) -> None:
         assert len(set(vert)) > 250
 
 
+def test_gusts_are_the_seeded_draws_of_the_turbulence_model() -> None:
+    """Each step's gust is the seed's next random(), random(), uniform(-1, 1) (the
+    turbulence model every shipped result was flown with), exactly."""
+    import numpy as np
+
+    sim = FlightSim()
+    sim.reset(START, 7, seed=11)
+    rng = np.random.default_rng(11)
+    level = 7 / 10
+    for _ in range(200):
+        sim.step(0.0, Y_NEUTRAL)
+        radius = MAX_GUST_HORIZONTAL_FPS * level * math.sqrt(rng.random())
+        angle = 2 * math.pi * rng.random()
+        down = MAX_GUST_VERTICAL_FPS * level * rng.uniform(-1, 1)
+        assert sim.gusts() == (radius * math.cos(angle), radius * math.sin(angle), down)
+
+
 def test_turbulence_level_checked() -> None:
     sim = FlightSim()
     for bad in (-1, 11, 2.5, True):
