@@ -4,9 +4,11 @@ through janus and pyswip in the same run, plus Q-updates per second. Writes JSON
     scripts/run python benchmarks/bridge.py --out benchmarks/results/bridge.json
 
 ``krk_index`` compares, on the same sampled 8x8 positions with the shipped policy's learned
-r-actions and fallback.pl consulted and no cache, relrl's generic path (its signature index,
-through ``Domain.rstate_and_actions``) with a frozen copy of the fast path KRK used to keep
-for itself (``benchmarks/baseline/krk_index.pl``, called as its ``KRKDomain`` did).
+r-actions and fallback.pl consulted and no cache, three paths giving the same answers (checked
+on every sampled position): relrl's generic path (its signature index, through
+``Domain.rstate_and_actions``; ``KRKDomain(fast=False)``, KRK's path before issue 24), KRK's
+fast path (``domains/krk/fast.pl`` through ``KRKDomain``, the default), and a frozen copy of
+an older fast path KRK once kept for itself (``benchmarks/baseline/krk_index.pl``).
 """
 
 from __future__ import annotations
@@ -121,9 +123,9 @@ class FrozenKRKIndex:
 
 
 def krk_index_rates(prolog: Prolog, passes: int = 6, positions: int = 200) -> dict[str, Any]:
-    """KRK calls per second, shipped policy + fallbacks, cache off: relrl's generic path and
-    the frozen old fast path, alternating passes over the same positions (each path's best
-    pass counts: other work on the machine only ever slows a pass down)."""
+    """KRK calls per second, shipped policy + fallbacks, cache off: relrl's generic path,
+    KRK's fast path and the frozen old fast path, alternating passes over the same positions
+    (each path's best pass counts: other work on the machine only ever slows a pass down)."""
     from pyrelrl.krk.relational import KIND, fallback_path, krk_domain, sample_states
 
     def per_second(fn: Any, states: list[Any]) -> float:
@@ -138,17 +140,29 @@ def krk_index_rates(prolog: Prolog, passes: int = 6, positions: int = 200) -> di
         old = FrozenKRKIndex(prolog)
         states = sample_states(KIND, positions, 0)
         sizes = []
+
+        def generic(s: Any) -> Any:
+            d.fast = False
+            return d.rstate_and_actions(KIND, s)
+
+        def fast(s: Any) -> Any:
+            d.fast = True
+            return d.rstate_and_actions(KIND, s)
+
         for s in states:
-            new = d.rstate_and_actions(KIND, s)
+            new = generic(s)
             assert old.rstate_and_actions(s) == new, s  # the same answers
+            assert fast(s) == new, s
             sizes.append((len(new[1]), sum(len(v) for v in new[1].values())))
-        runs: dict[str, list[float]] = {"new_generic": [], "old_fast": []}
+        runs: dict[str, list[float]] = {"new_generic": [], "old_fast": [], "krk_fast": []}
         for _ in range(passes):
-            runs["new_generic"].append(per_second(lambda s: d.rstate_and_actions(KIND, s), states))
+            runs["new_generic"].append(per_second(generic, states))
             runs["old_fast"].append(per_second(old.rstate_and_actions, states))
+            runs["krk_fast"].append(per_second(fast, states))
         d.reset_learned()
     row: dict[str, Any] = {k: max(v) for k, v in runs.items()}
     row["new_over_old"] = row["new_generic"] / row["old_fast"]
+    row["krk_fast_over_generic"] = row["krk_fast"] / row["new_generic"]
     row["passes"] = {k: [round(x, 1) for x in v] for k, v in runs.items()}
     row["positions"] = positions
     row["mean_applicable"] = float(np.mean([a for a, _ in sizes]))
@@ -207,7 +221,9 @@ def main() -> None:
     for backend, row in results["krk_index"].items():
         print(
             f"krk index {backend:7s} new generic {row['new_generic']:7.0f}/s  "
-            f"old fast {row['old_fast']:7.0f}/s  new/old {row['new_over_old']:.2f}"
+            f"old fast {row['old_fast']:7.0f}/s  new/old {row['new_over_old']:.2f}  "
+            f"krk fast {row['krk_fast']:7.0f}/s  "
+            f"krk fast/generic {row['krk_fast_over_generic']:.2f}"
         )
     print(f"Q-updates {results['q_updates_per_s']:.0f}/s -> {args.out}")
 

@@ -8,7 +8,7 @@ from typing import NamedTuple
 from pyrelrl.errors import InputError
 
 MIN_SIZE = 4
-MAX_SIZE = 12
+MAX_SIZE = 16
 
 Square = tuple[int, int]
 """A square as (file, rank), both 0-based: (0, 0) is a1."""

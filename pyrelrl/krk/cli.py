@@ -113,6 +113,12 @@ def register(subparsers: Any) -> None:
         action="store_true",
         help="play the bare greedy policy, even back into a position of the same game",
     )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        help="play the games in this many processes (the same games and figures)",
+    )
     p.add_argument("--json", type=Path, default=None)
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=cmd_eval)
@@ -286,6 +292,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
             max_moves=env.max_moves,
             progress=not args.quiet,
             avoid_revisits=not args.allow_revisits,
+            workers=args.workers,
         )
     data = res.to_json()
     data["policy"] = str(folder)

@@ -8,15 +8,18 @@ of every won position, weighted by the class size.
 
 from __future__ import annotations
 
+import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Move, Position, transform_position
+from pyrelrl.krk.fastpath import KRKDomain
 from pyrelrl.krk.game import MATE, ROOK_CAPTURED, STALEMATE, TIMEOUT
 from pyrelrl.krk.relational import KIND, KRKEnv
 from pyrelrl.krk.tablebase import Tablebase
@@ -116,17 +119,29 @@ def evaluate_on(
     starts: Sequence[tuple[Position, int]] | None = None,
     avoid_revisits: bool = True,
     record: list[GameLog] | None = None,
+    workers: int = 1,
 ) -> EvalResult:
     """Play ``policy`` greedily on ``tb``'s board from won starts (``positions`` sampled with
     ``seed``, or ``starts`` with their weights); game j is seeded like evaluation episode j.
 
     With ``avoid_revisits`` white never moves back into a position of the same game while
     the r-actions offer another move. With ``record``, one :class:`GameLog` per game is
-    appended to it.
+    appended to it. With ``workers`` > 1 the games are played in that many processes
+    (:func:`~pyrelrl.experiments.sweep.run_sweep`), each loading the policy from its folder;
+    every game is the one a single process plays.
     """
     t0 = time.perf_counter()
     starts = list(starts) if starts is not None else eval_positions(tb, positions, seed)
+    if workers > 1:
+        if record is not None or policy.folder is None:
+            raise InputError("parallel evaluation needs a policy folder and no game record")
+        rows = _parallel_rows(
+            policy.folder, tb, starts, seed, defence, max_moves, avoid_revisits, workers, progress
+        )
+        return _figures(policy, tb, starts, rows, defence, avoid_revisits, positions == "all", t0)
     env = KRKEnv(tb, defence=defence, max_moves=max_moves)
+    if isinstance(policy.domain, KRKDomain):
+        policy.domain.share_rstates(policy.tables[KIND])
     plies: list[list[tuple[Position, Move]]] = []
 
     def keep_plies(_j: int, _res: EpisodeResult) -> None:
@@ -149,6 +164,75 @@ def evaluate_on(
             moves = [(p, m, s, a) for (p, m), (s, a) in zip(white, picks[KIND], strict=True)]
             record.append(GameLog(pos, w, moves, outcome_of(row), avoid_revisits))
     return _figures(policy, tb, starts, ev.rows, defence, avoid_revisits, positions == "all", t0)
+
+
+#: Games per parallel slice and worker: enough slices to even out the workers' loads.
+_SLICES_PER_WORKER = 4
+
+
+def _parallel_rows(
+    folder: Path,
+    tb: Tablebase,
+    starts: Sequence[tuple[Position, int]],
+    seed: int,
+    defence: str,
+    max_moves: int,
+    avoid_revisits: bool,
+    workers: int,
+    progress: bool,
+) -> list[dict[str, Any]]:
+    """The evaluation rows of ``starts``, played in slices by :func:`eval_slice` workers."""
+    from pyrelrl.experiments.sweep import run_sweep
+
+    size = max(1, -(-len(starts) // (workers * _SLICES_PER_WORKER)))
+    trials = [
+        {
+            "id": f"slice{first}",
+            "policy": str(Path(folder).resolve()),
+            "size": tb.n,
+            "first": first,
+            "starts": [tb.board.index(pos) for pos, _ in starts[first : first + size]],
+            "seed": seed,
+            "defence": defence,
+            "max_moves": max_moves,
+            "avoid_revisits": avoid_revisits,
+        }
+        for first in range(0, len(starts), size)
+    ]
+    with tempfile.TemporaryDirectory(prefix="krk-eval-") as tmp:
+        done = run_sweep(
+            "pyrelrl.krk.evaluation:eval_slice", trials, tmp, workers=workers, progress=progress
+        )
+    return [row for t in trials for row in done[t["id"]]["rows"]]
+
+
+#: A worker's open policies by folder: its slices share one policy and its answer cache.
+_WORKER_POLICIES: dict[str, Policy] = {}
+
+
+def eval_slice(trial: dict[str, Any]) -> dict[str, Any]:
+    """One slice of a parallel :func:`evaluate_on` (a :func:`run_sweep` trial): the rows of
+    its games, each seeded as in the whole evaluation."""
+    from pyrelrl.krk.spec import tablebase
+
+    folder = trial["policy"]
+    policy = _WORKER_POLICIES.get(folder)
+    if policy is None:
+        policy = _WORKER_POLICIES[folder] = Policy.load(folder)
+    tb = tablebase(int(trial["size"]))
+    env = KRKEnv(tb, defence=trial["defence"], max_moves=int(trial["max_moves"]))
+    if isinstance(policy.domain, KRKDomain):
+        policy.domain.share_rstates(policy.tables[KIND])
+    ev = evaluate(
+        env,
+        policy,
+        starts=[tb.board.position_at(int(i), "w") for i in trial["starts"]],
+        seed=int(trial["seed"]),
+        avoid_revisits=bool(trial["avoid_revisits"]),
+        no_action_reward=0.0,
+        first=int(trial["first"]),
+    )
+    return {"rows": ev.rows}
 
 
 def _figures(

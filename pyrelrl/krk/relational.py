@@ -18,9 +18,9 @@ import numpy as np
 from pyrelrl.engine import Prolog, Term
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Board, Move, Position
+from pyrelrl.krk.fastpath import KRKDomain
 from pyrelrl.krk.game import MATE, ONGOING, KRKGame
 from pyrelrl.krk.tablebase import Tablebase
-from pyrelrl.learn import Domain
 from pyrelrl.paths import domain_dir
 
 KIND = "krk"
@@ -41,12 +41,13 @@ def fallback_path() -> Path:
 
 def sq_term(sq: tuple[int, int]) -> Term:
     """``sq(File, Rank)`` for a 0-based square."""
-    return Term("sq", sq[0], sq[1])
+    # Integer arguments need no freezing: the raw constructor (games build terms every ply).
+    return Term.from_args("sq", (int(sq[0]), int(sq[1])))
 
 
 def position_term(pos: Position, n: int) -> Term:
     """The state term of a white-to-move position on an n x n board."""
-    return Term("krk", n, sq_term(pos.wk), sq_term(pos.wr), sq_term(pos.bk))
+    return Term.from_args("krk", (int(n), sq_term(pos.wk), sq_term(pos.wr), sq_term(pos.bk)))
 
 
 def _sq_of(term: Any) -> tuple[int, int]:
@@ -83,10 +84,27 @@ def term_move(term: Any) -> Move:
     return Move(piece, _sq_of(term.args[1]), _sq_of(term.args[2]))
 
 
+#: Move terms already converted by :func:`cached_move` (the fast path shares its move terms,
+#: so these lookups compare by identity).
+_MOVES: dict[Term, Move] = {}
+
+
+def cached_move(term: Any) -> Move:
+    """:func:`term_move`, remembered per move term (games ask for the same ones every ply)."""
+    move = _MOVES.get(term)
+    if move is None:
+        move = term_move(term)
+        if len(_MOVES) < 1_000_000:
+            _MOVES[term] = move
+    return move
+
+
 def leads_back(board: Board, pos: Position, action: Any, visited: set[Position]) -> bool:
     """Whether the white move term ``action`` from ``pos`` leads to a position (black to
     move) in ``visited``: the rule of ``avoid_revisits``, for play and for its diagnostics."""
-    return board.apply(pos, term_move(action)) in visited
+    if not visited:
+        return False
+    return board.apply(pos, cached_move(action)) in visited
 
 
 def krk_domain(
@@ -95,9 +113,14 @@ def krk_domain(
     prolog: Prolog | None = None,
     learned: str | Path | None = None,
     cache_size: int = CACHE_SIZE,
-) -> Domain:
-    """The krk rules module as a plain :class:`Domain`, caching answers by default."""
-    return Domain(rules or rules_path(), prolog=prolog, learned=learned, cache_size=cache_size)
+    fast: bool = True,
+) -> KRKDomain:
+    """The krk rules module as a :class:`KRKDomain`, caching answers by default; ``fast``
+    answers the per-step call through ``domains/krk/fast.pl`` (``False``: relrl's generic
+    index, the same answers)."""
+    return KRKDomain(
+        rules or rules_path(), prolog=prolog, learned=learned, cache_size=cache_size, fast=fast
+    )
 
 
 @dataclass(frozen=True)
@@ -155,13 +178,15 @@ class KRKEnv:
 
     def revisits(self, kind: str, action: Any) -> bool:
         """Whether the white move ``action`` leads to a position met earlier in this game."""
+        if not self._visited:  # the first move of a game (asked once per instance on offer)
+            return False
         pos = self.game.position
         assert pos is not None
         return leads_back(self.game.board, pos, action, self._visited)
 
     def step(self, actions: Mapping[str, Any]) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         """Play white's move and black's answer."""
-        move = term_move(actions[KIND])
+        move = cached_move(actions[KIND])
         before = self.game.position
         outcome = self.game.play_white(move)
         assert before is not None

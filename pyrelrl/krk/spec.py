@@ -35,7 +35,7 @@ class KRKSpec(DomainSpec):
     """King and rook against king (see the module docstring)."""
 
     name = "krk"
-    description = "king and rook against king: mate from won positions, 5x5 to 12x12"
+    description = "king and rook against king: mate from won positions, 5x5 to 16x16"
     sections = {"environment": Environment, "demonstrations": Experts, "rewards": Rewards}
     strategies = {"quality": QualityParams}
     success_key = "mate"

@@ -58,17 +58,20 @@ def evaluate(
     label: str = "evaluation",
     on_episode: Callable[[int, EpisodeResult], None] | None = None,
     agents: Callable[[], Mapping[str, Agent]] | None = None,
+    first: int = 0,
 ) -> Evaluation:
     """Play ``episodes`` greedy episodes (or one per start of ``starts``, handed to
     ``env.reset(options={"start": ...})``); episode ``j`` is seeded like training episode
     ``j`` of a run seeded with ``seed``. ``on_episode(j, result)`` runs after each.
-    ``agents()`` makes each episode's agents (default: the policy's greedy ones)."""
+    ``agents()`` makes each episode's agents (default: the policy's greedy ones). With
+    ``first``, episode ``j`` is played and numbered as episode ``first + j`` (one slice of a
+    larger evaluation, say in another process)."""
     if starts is None and episodes is None:
         raise ValueError("evaluate needs episodes or starts")
     n = len(starts) if starts is not None else int(episodes)  # type: ignore[arg-type]
     out = Evaluation()
     bar = Progress(n, label, enabled=progress)
-    for j in range(n):
+    for j in range(first, first + n):
         players = policy.agents(record=record) if agents is None else agents()
         result = run_episode(
             env,
@@ -76,7 +79,7 @@ def evaluate(
             players,
             episode_rng(seed, j),
             seed=episode_seed(seed, j),
-            options=None if starts is None else {"start": starts[j]},
+            options=None if starts is None else {"start": starts[j - first]},
             max_steps=max_steps,
             no_action_reward=no_action_reward,
             avoid_revisits=avoid_revisits,

@@ -23,7 +23,7 @@ B8 = Board.of(8)
 
 
 def test_square_names_round_trip_on_every_size() -> None:
-    for n in range(4, 13):
+    for n in range(4, 17):
         board = Board.of(n)
         for s in board.squares:
             assert board.parse(board.name(s)) == s
@@ -37,7 +37,7 @@ def test_parse_rejects_off_board_and_malformed(name: str) -> None:
         B8.parse(name)
 
 
-@pytest.mark.parametrize("n", [3, 13, 0, True])
+@pytest.mark.parametrize("n", [3, 17, 0, True])
 def test_board_size_out_of_range(n: int) -> None:
     with pytest.raises(InputError):
         Board(n)

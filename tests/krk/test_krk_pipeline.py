@@ -51,8 +51,8 @@ def test_configuration_errors_name_the_file_and_line(tmp_path):
     bad.write_text('domain = "krk"\n\n[environment]\nsize = 8\nboard = 9\n')
     with pytest.raises(ConfigError, match=r"bad\.toml:5: unknown key 'environment\.board'"):
         config(bad)
-    bad.write_text('domain = "krk"\n[environment]\nsize = 13\n')
-    with pytest.raises(ConfigError, match=r"bad\.toml:3: key 'environment\.size' must be <= 12"):
+    bad.write_text('domain = "krk"\n[environment]\nsize = 17\n')
+    with pytest.raises(ConfigError, match=r"bad\.toml:3: key 'environment\.size' must be <= 16"):
         config(bad)
     bad.write_text('domain = "krk"\n[seeding]\nstrategy = "quality"\nbase = "low"\n')
     with pytest.raises(ConfigError, match=r"bad\.toml:4: key 'seeding\.base' must be a number"):

@@ -139,7 +139,7 @@ def test_wrong_type(
         ("board", "bk", "a6", "board.bk = 'a6' is not a square"),
         ("move", "to", "zz", "move.to = 'zz' is not a square"),
         (None, "side", "x", "side must be"),
-        (None, "size", 13, "size must be in 4..12"),
+        (None, "size", 17, "size must be in 4..16"),
         ("move", "piece", "queen", "move.piece must be"),
     ],
 )
