@@ -124,7 +124,8 @@ class RobotEnv:
             reward += HIT_REWARD
             terminated = self.end_on_hit
             out["reason"] = "hit"
-        x, y, _ = self.world.pose
+        assert self.obs is not None
+        x, y, _ = self.obs.pose  # the world's pose, read once by _observe
         if self.task.kind == "navigate":
             gx, gy = self.task.target
             if math.hypot(gx - x, gy - y) <= GOAL_RADIUS:

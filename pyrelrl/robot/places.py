@@ -24,19 +24,34 @@ _SECTORS = np.arange(181) // 15  # 13 sectors (the last holds one ray)
 _OPPOSITE = ((80, 3), (100, 0), (60, 2), (120, 1))
 
 
+def _short_mean(values: list[float]) -> float:
+    """Mean of fewer than 8 floats, bit for bit ``np.mean`` (which adds them in order from
+    0.0 below eight terms) without its overhead."""
+    total = 0.0
+    for v in values:
+        total += v
+    return total / len(values)
+
+
 def place_features(laser: np.ndarray, sonar: np.ndarray) -> np.ndarray:
     """Heading-robust feature vector of one reading."""
     r = np.minimum(np.asarray(laser, dtype=float), RANGE_CAP_M)
     s = np.minimum(np.asarray(sonar, dtype=float), RANGE_CAP_M)
-    diam = [r[:3].mean() + r[-3:].mean()]
-    diam += [r[i - 2 : i + 3].mean() + s[j] for i, j in _OPPOSITE]
+    rl, sl = r.tolist(), s.tolist()
+    diam = [_short_mean(rl[:3]) + _short_mean(rl[-3:])]
+    diam += [_short_mean(rl[i - 2 : i + 3]) + sl[j] for i, j in _OPPOSITE]
     sectors = np.bincount(_SECTORS, weights=r)[:12] / 15.0
-    jumps = float((np.abs(np.diff(r)) > 0.5).sum())
-    return np.concatenate(
+    jumps = float(np.count_nonzero(np.abs(r[1:] - r[:-1]) > 0.5))  # r[1:] - r[:-1]: np.diff
+    n = len(rl)
+    return np.array(
         [
-            np.sort(diam),
-            np.sort(sectors),
-            [r.min(), s.min(), r.mean(), (r >= RANGE_CAP_M).mean(), jumps],
+            *sorted(diam),
+            *np.sort(sectors).tolist(),
+            float(r[r.argmin()]),  # r.min(), without its Python wrapper
+            min(sl),
+            float(np.add.reduce(r)) / n,  # == r.mean(): the same pairwise sum
+            np.count_nonzero(r >= RANGE_CAP_M) / n,
+            jumps,
         ]
     )
 
@@ -89,30 +104,42 @@ class PlaceClassifier:
         self.mean = features.mean(axis=0)
         self.std = features.std(axis=0) + 1e-6
         self.x = (features - self.mean) / self.std
-        self._x2 = (self.x * self.x).sum(axis=1)
+        self._x2_row = (self.x * self.x).sum(axis=1)[None]
+        self._xt = self.x.T
         self.y = labels
         self.k = k
         counts = np.bincount(labels, minlength=len(PLACES)).astype(float)
         self.weight = np.where(counts > 0, counts.max() / np.maximum(counts, 1), 0.0)
+        self._weights: list[float] = self.weight.tolist()
 
     @classmethod
     def fit_map(cls, robot_map: RobotMap, n_per_class: int = 400, seed: int = 0) -> PlaceClassifier:
         x, y = labelled_samples(robot_map, n_per_class, seed)
         return cls(x, y)
 
+    def _nearest(self, f: np.ndarray) -> np.ndarray:
+        """Indices (N, k) of the k nearest training rows of each feature row."""
+        z = (np.asarray(f).reshape(-1, len(self.mean)) - self.mean) / self.std
+        # |z - x|^2 up to the per-row constant |z|^2, which does not change the ranking
+        d = self._x2_row - 2.0 * z @ self._xt
+        return np.argpartition(d, self.k, axis=1)[:, : self.k]
+
     def predict_index(self, f: np.ndarray) -> np.ndarray:
         """Class indices of feature rows (N, F)."""
-        z = (np.atleast_2d(f) - self.mean) / self.std
-        # |z - x|^2 up to the per-row constant |z|^2, which does not change the ranking
-        d = self._x2[None] - 2.0 * z @ self.x.T
-        nn = np.argpartition(d, self.k, axis=1)[:, : self.k]
-        votes = np.zeros((len(z), len(PLACES)))
-        for j in range(self.k):
-            np.add.at(votes, (np.arange(len(z)), self.y[nn[:, j]]), self.weight[self.y[nn[:, j]]])
+        labels = self.y[self._nearest(f)]
+        votes = np.zeros((len(labels), len(PLACES)))
+        # one unbuffered add per neighbour, in neighbour order within each row
+        rows = np.repeat(np.arange(len(labels)), self.k)
+        np.add.at(votes, (rows, labels.ravel()), self.weight[labels.ravel()])
         return votes.argmax(axis=1)
 
     def predict(self, laser: np.ndarray, sonar: np.ndarray) -> str:
-        return PLACES[int(self.predict_index(place_features(laser, sonar))[0])]
+        """The place of one reading: :meth:`predict_index`'s vote in plain Python, which
+        adds the same weights in the same order and breaks ties to the lowest index too."""
+        votes = [0.0] * len(PLACES)
+        for c in self.y[self._nearest(place_features(laser, sonar))[0]].tolist():
+            votes[c] += self._weights[c]
+        return PLACES[max(range(len(votes)), key=votes.__getitem__)]
 
 
 def evaluate(

@@ -44,24 +44,30 @@ class Route:
             seg = np.vstack([self.path[-1:], np.asarray(point, dtype=float)[None]])
             self.path = np.vstack([self.path, _densify(seg)[1:]])
 
-    def deviation(self, x: float, y: float) -> float:
-        d = np.hypot(self.path[self.idx :, 0] - x, self.path[self.idx :, 1] - y)
-        return float(d.min())
+    def distances(self, x: float, y: float) -> np.ndarray:
+        """Distance from (x, y) to each route point from the progress index on."""
+        rest = self.path[self.idx :]
+        return np.hypot(rest[:, 0] - x, rest[:, 1] - y)
 
-    def update(self, x: float, y: float) -> tuple[float, float]:
-        """Advance the index to the nearest point ahead and return the route point."""
+    def update(self, x: float, y: float, dist: np.ndarray | None = None) -> tuple[float, float]:
+        """Advance the index to the nearest point ahead and return the route point.
+
+        ``dist``: :meth:`distances` from (x, y) if the caller has them already; the window,
+        the point ahead and the deviation all read that one array.
+        """
         p = self.path
-        window = p[self.idx : self.idx + 40]
-        d = np.hypot(window[:, 0] - x, window[:, 1] - y)
-        step = int(np.argmin(d))
+        if dist is None:
+            dist = self.distances(x, y)
+        step = int(dist[:40].argmin())
         if step:
-            seg = np.hypot(*np.diff(p[self.idx : self.idx + step + 1], axis=0).T)
-            self.progress_m += float(seg.sum())
+            q = p[self.idx : self.idx + step + 1]
+            dq = q[1:] - q[:-1]  # np.diff
+            self.progress_m += float(np.add.reduce(np.hypot(dq[:, 0], dq[:, 1])))
         self.idx += step
         rest = p[self.idx :]
-        dr = np.hypot(rest[:, 0] - x, rest[:, 1] - y)
-        far = np.flatnonzero(dr >= self.lookahead)
-        q = rest[far[0]] if len(far) else rest[-1]
+        far = dist[step:] >= self.lookahead
+        k = int(far.argmax())  # the first point far enough, if any
+        q = rest[k] if far[k] else rest[-1]
         return (float(q[0]), float(q[1]))
 
 
@@ -89,14 +95,17 @@ class RouteTracker:
         self, pose: tuple[float, float, float], leader: tuple[float, float] | None
     ) -> tuple[float, float]:
         x, y, _ = pose
+        dist = None
         if self.task.kind == "navigate":
-            if self.route.deviation(x, y) > REPLAN_DEVIATION:
+            dist = self.route.distances(x, y)
+            if float(dist[dist.argmin()]) > REPLAN_DEVIATION:
                 done = self.route.progress_m
                 self.route = Route(self._plan((x, y)))
                 self.route.progress_m = done
+                dist = None
         elif leader is not None:
             self.route.extend(leader)
-        self.point = self.route.update(x, y)
+        self.point = self.route.update(x, y, dist)
         self.progress_m = self.route.progress_m
         return self.point
 
@@ -123,7 +132,7 @@ def route_action(snap: Snapshot) -> str:
         return "turn_left" if err > 0 else "turn_right"
     v = 0.4 * (1.0 - 0.5 * abs(err) / 0.9)
     omega = 2.0 * v * math.sin(err) / max(snap.route[1], 1e-6)
-    return discrete_action(v, float(np.clip(omega, -1.0, 1.0)))
+    return discrete_action(v, min(max(omega, -1.0), 1.0))  # np.clip, minus its overhead
 
 
 def blocked_turn(snap: Snapshot) -> str:

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from pyrelrl.engine import Term, t
+from pyrelrl.engine import Term
 from pyrelrl.robot.features import relative
 from pyrelrl.robot.landmarks import Landmarks, extract
 from pyrelrl.robot.maps import PLACES, Task, load_map
@@ -35,8 +35,9 @@ SIDE_CAP = 3.0  # m: free ranges are capped here in the state term
 
 _RAD = np.radians(LASER_ANGLES_DEG)
 _COS, _SIN = np.cos(_RAD), np.sin(_RAD)
-_LEFT = (LASER_ANGLES_DEG >= 45.0) & (LASER_ANGLES_DEG <= 90.0)
-_RIGHT = (LASER_ANGLES_DEG <= -45.0) & (LASER_ANGLES_DEG >= -90.0)
+# The side sectors as slices (the rays run from -90 to 90 degrees): cheaper than masks.
+_LEFT = slice(int(np.argmax(LASER_ANGLES_DEG >= 45.0)), len(LASER_ANGLES_DEG))
+_RIGHT = slice(0, int(np.argmax(LASER_ANGLES_DEG > -45.0)))
 
 
 def task_kind(kind: str) -> str:
@@ -51,12 +52,14 @@ def free_ranges(laser: np.ndarray) -> tuple[float, float, float]:
     the left (45..90 deg) and right (-90..-45 deg), each capped at ``SIDE_CAP``."""
     r = np.asarray(laser, dtype=float)
     x, y = r * _COS, r * _SIN
-    lane = (np.abs(y) < LANE_HALF_WIDTH) & (x > 0) & (r < LASER_RANGE - 0.05)
-    ahead = float(x[lane].min()) if lane.any() else SIDE_CAP
+    lane = x[(np.abs(y) < LANE_HALF_WIDTH) & (x > 0) & (r < LASER_RANGE - 0.05)]
+    # a[a.argmin()] is a.min() without the wrapper's overhead
+    ahead = float(lane[lane.argmin()]) if len(lane) else SIDE_CAP
+    left, right = r[_LEFT], r[_RIGHT]
     return (
         min(ahead, SIDE_CAP),
-        min(float(r[_LEFT].min()), SIDE_CAP),
-        min(float(r[_RIGHT].min()), SIDE_CAP),
+        min(float(left[left.argmin()]), SIDE_CAP),
+        min(float(right[right.argmin()]), SIDE_CAP),
     )
 
 
@@ -100,11 +103,18 @@ def snapshot(
     return Snapshot(place, goal, relative(pose, route_point), lead, free_ranges(laser))
 
 
-def _landmark_terms(lms: Landmarks) -> tuple[list[Term], list[Term], list[Term], list[Term]]:
-    doors = [t("door", float(d.angle), float(d.distance)) for d in lms.doors]
-    walls = [t("wall", float(w.angle), float(w.distance), float(w.length)) for w in lms.walls]
-    corners = [t("corner", float(c.angle), float(c.distance)) for c in lms.corners]
-    obst = [t("obstacle", float(o.angle), float(o.distance)) for o in lms.obstacles]
+def _landmark_terms(
+    lms: Landmarks,
+) -> tuple[tuple[Term, ...], tuple[Term, ...], tuple[Term, ...], tuple[Term, ...]]:
+    # Term.from_args: the arguments are floats and tuples already, so skip Term's freezing pass
+    # (the same terms, well under half the cost).
+    raw = Term.from_args
+    doors = tuple(raw("door", (float(d.angle), float(d.distance))) for d in lms.doors)
+    walls = tuple(
+        raw("wall", (float(w.angle), float(w.distance), float(w.length))) for w in lms.walls
+    )
+    corners = tuple(raw("corner", (float(c.angle), float(c.distance))) for c in lms.corners)
+    obst = tuple(raw("obstacle", (float(o.angle), float(o.distance))) for o in lms.obstacles)
     return doors, walls, corners, obst
 
 
@@ -112,22 +122,25 @@ def state_term(snap: Snapshot, lms: Landmarks) -> Term:
     """The ground state term of rules.pl from a snapshot and the landmarks."""
     if snap.place not in PLACES:
         raise ValueError(f"unknown place {snap.place!r}")
+    raw = Term.from_args
     leader: Any = "none"
     if snap.leader is not None:
         a, d, fin = snap.leader
-        leader = t("leader", float(a), float(d), "true" if fin else "false")
+        leader = raw("leader", (float(a), float(d), "true" if fin else "false"))
     doors, walls, corners, obst = _landmark_terms(lms)
-    return t(
+    return raw(
         "robot",
-        snap.place,
-        t("goal", float(snap.goal[0]), float(snap.goal[1])),
-        t("route", float(snap.route[0]), float(snap.route[1])),
-        leader,
-        t("free", *(float(v) for v in snap.free)),
-        doors,
-        walls,
-        corners,
-        obst,
+        (
+            snap.place,
+            raw("goal", (float(snap.goal[0]), float(snap.goal[1]))),
+            raw("route", (float(snap.route[0]), float(snap.route[1]))),
+            leader,
+            raw("free", tuple(float(v) for v in snap.free)),
+            doors,
+            walls,
+            corners,
+            obst,
+        ),
     )
 
 
