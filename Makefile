@@ -40,8 +40,15 @@ test: setup
 test-slow: setup
 	$(RUN) python -m pytest -q -m slow
 
+# The speed benchmarks (about 25 min on 2 cores; JSON in benchmarks/results/, each compared
+# against a baseline measured in the same run). peer.py installs gymnasium-jsbsim into a
+# throwaway virtualenv of its own.
 bench: setup
 	$(RUN) python benchmarks/bridge.py --out benchmarks/results/bridge.json
+	$(RUN) python benchmarks/peer.py --out benchmarks/results/peer.json
+	$(RUN) python benchmarks/robot.py --out benchmarks/results/robot.json
+	$(RUN) python benchmarks/krk_speed.py --out benchmarks/results/krk_speed.json
+	$(RUN) python benchmarks/sweep.py --out benchmarks/results/sweep.json
 
 check:
 	$(PL) -g run_tests -t halt prolog/relrl.plt

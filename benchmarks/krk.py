@@ -4,41 +4,55 @@ Writes ``benchmarks/results/krk.json`` (learning curves, episodes to 90% mate ra
 transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.png``.
 
     scripts/run python benchmarks/krk.py [--episodes 3000] [--flat-episodes 200000] [--workers 2]
+        [--backend processes|ray] [--address ADDR]
 
 Every seed trains through the pipeline from ``domains/krk/train.toml`` (the shipped policy's
 configuration) with the episodes, expert games and periodic evaluation given here. Ten
-training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel worker processes,
-since a single seed's rate on the larger boards says little. Each is also played
-from every won 8x8 position, and the seed a user would ship knowing only the training board
-(every position mated, the fewest moves) is reported with its transfer row. About 70 min
-on 2 cores; ``--flat-episodes 0`` skips the flat baseline.
+training seeds (``--seed`` and ``--extra-seeds``) are trained in parallel, since a single
+seed's rate on the larger boards says little: each seed is a trial of
+:func:`~pyrelrl.experiments.sweep.run_sweep` (:func:`seed_trial`), on local processes or on
+Ray (docs/cluster.md), which trains on the worker's disk and returns its figures and its
+policy folder's text files; this process writes the folders (``--policy-dir``, the other
+seeds in ``seed<S>/`` under it). Each seed is also played from every won 8x8 position, and
+the seed a user would ship knowing only the training board (every position mated, the
+fewest moves) is reported with its transfer row. About 70 min on 2 cores;
+``--flat-episodes 0`` skips the flat baseline.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import sys
+import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from pyrelrl.fileio import atomic_savefig, atomic_write_text
-from pyrelrl.krk.evaluation import eval_positions, evaluate_on
-from pyrelrl.krk.flat import FlatQ
-from pyrelrl.krk.relational import KIND, position_term
-from pyrelrl.krk.spec import SPEC
-from pyrelrl.krk.tablebase import Tablebase
-from pyrelrl.learn import Policy, episode_seed
-from pyrelrl.learn.config import load_config
-from pyrelrl.learn.pipeline import run
+ROOT = Path(__file__).resolve().parent.parent
+# The sweep's workers import this file as benchmarks.krk (TRIAL): from the checkout.
+sys.path.insert(0, str(ROOT))
+
+from pyrelrl.experiments.sweep import BACKENDS, TEXT_FILES, run_sweep  # noqa: E402
+from pyrelrl.fileio import atomic_savefig, atomic_write_text  # noqa: E402
+from pyrelrl.krk.evaluation import eval_positions, evaluate_on  # noqa: E402
+from pyrelrl.krk.flat import FlatQ  # noqa: E402
+from pyrelrl.krk.relational import KIND, position_term  # noqa: E402
+from pyrelrl.krk.spec import SPEC  # noqa: E402
+from pyrelrl.krk.tablebase import Tablebase  # noqa: E402
+from pyrelrl.learn import Policy, episode_seed  # noqa: E402
+from pyrelrl.learn.config import load_config  # noqa: E402
+from pyrelrl.learn.export import relocated  # noqa: E402
+from pyrelrl.learn.pipeline import run  # noqa: E402
 
 Overrides = list[tuple[tuple[str, ...], Any]]
 
-RESULTS = Path(__file__).resolve().parent / "results"
+RESULTS = ROOT / "benchmarks" / "results"
+TRIAL = "benchmarks.krk:seed_trial"
 
 
 def first_reaching(curve: list[dict[str, Any]], level: float) -> int | None:
@@ -117,11 +131,16 @@ SIZES = range(5, 13)
 
 
 def transfer_table(
-    policy: Policy, tb8: Tablebase, positions: int, seed: int, seed_label: int
+    policy: Policy,
+    tb8: Tablebase,
+    positions: int,
+    seed: int,
+    seed_label: int,
+    sizes: Sequence[int] = SIZES,
 ) -> list[dict[str, Any]]:
-    """The policy, learned on 8x8, on every board size 5..12 without relearning."""
+    """The policy, learned on 8x8, on every board size in ``sizes`` without relearning."""
     rows = []
-    for n in SIZES:
+    for n in sizes:
         tb = tb8 if n == 8 else Tablebase.load_or_build(n)
         r = evaluate_on(policy, tb, positions=positions, seed=seed)
         rows.append(r.to_json())
@@ -133,11 +152,17 @@ def transfer_table(
 
 
 def train_and_transfer(
-    overrides: Overrides, policy_dir: Path, positions: int, eval_seed: int
+    overrides: Overrides,
+    policy_dir: Path,
+    positions: int,
+    eval_seed: int,
+    check_positions: str | int = "all",
+    sizes: Sequence[int] = SIZES,
 ) -> dict[str, Any]:
-    """One training seed (run in a worker process) through the pipeline, from
-    ``domains/krk/train.toml`` with ``overrides``: its report, the greedy curve of its
-    periodic evaluations and its transfer table."""
+    """One training seed through the pipeline, from ``domains/krk/train.toml`` with
+    ``overrides``, into ``policy_dir``: its report, the greedy curve of its periodic
+    evaluations, its figures on the 8x8 positions ``check_positions`` and its transfer
+    table."""
     path = SPEC.default_config()
     assert path is not None
     config = load_config(path, lambda _n: SPEC.schema(), overrides)
@@ -145,13 +170,14 @@ def train_and_transfer(
     summary = run(SPEC, config, policy_dir, progress=False)
     assert summary.policy is not None
     with summary.policy as policy:
-        every8 = evaluate_on(policy, tb8, positions="all", seed=eval_seed)
+        every8 = evaluate_on(policy, tb8, positions=check_positions, seed=eval_seed)
         print(
-            f"seed {config.seed}, all won 8x8 positions: mate {every8.mate_rate:.5f} "
-            f"ratio {every8.mean_moves_ratio:.4f} longest {every8.max_moves}",
+            f"seed {config.seed}, {check_positions} won 8x8 positions: mate "
+            f"{every8.mate_rate:.5f} ratio {every8.mean_moves_ratio:.4f} longest "
+            f"{every8.max_moves}",
             flush=True,
         )
-        transfer = transfer_table(policy, tb8, positions, eval_seed, config.seed)
+        transfer = transfer_table(policy, tb8, positions, eval_seed, config.seed, sizes)
         r_states = len(policy.tables[KIND].rstates())
     curve = [
         {
@@ -172,6 +198,93 @@ def train_and_transfer(
         "all_8x8": every8.to_json(),
         "transfer": transfer,
     }
+
+
+def seed_trial(trial: dict[str, Any]) -> dict[str, Any]:
+    """A sweep trial: :func:`train_and_transfer` of one seed (``trial["overrides"]`` as
+    [key, value] pairs, ``"positions"``, ``"eval_seed"``, ``"check_positions"``,
+    ``"sizes"``) into a temporary folder on the worker's disk. The result adds the run
+    folder's text files and where they were (``files``, ``origin``: see
+    :func:`write_policy`), so the driver needs no disk shared with the worker."""
+    overrides: Overrides = [(tuple(key), value) for key, value in trial["overrides"]]
+    with tempfile.TemporaryDirectory(prefix="pyrelrl-krk-seed-") as tmp:
+        folder = Path(tmp)
+        result = train_and_transfer(
+            overrides,
+            folder,
+            trial["positions"],
+            trial["eval_seed"],
+            trial["check_positions"],
+            trial["sizes"],
+        )
+        # The folder's own text files (policy, learned.pl, metrics); not its checkpoints,
+        # which nothing here resumes from.
+        result["files"] = {
+            f.name: f.read_text() for f in sorted(folder.iterdir()) if f.suffix in TEXT_FILES
+        }
+        result["origin"] = str(folder.resolve())
+    return result
+
+
+def write_policy(result: dict[str, Any], folder: Path) -> None:
+    """Write a :func:`seed_trial` result's run folder files into ``folder``, the policy's
+    paths to its rules rebased from where the worker trained it."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in relocated(result["files"], result["origin"], folder).items():
+        atomic_write_text(folder / name, text)
+
+
+def train_seeds(
+    trials: list[dict[str, Any]],
+    folders: list[Path],
+    *,
+    workers: int,
+    backend: str = "processes",
+    address: str | None = None,
+) -> list[dict[str, Any]]:
+    """Run the :func:`seed_trial` trials (in ``workers`` processes, or on Ray at
+    ``address``), write each one's policy folder into ``folders`` and return their results
+    (without the files), in the trials' order."""
+    with tempfile.TemporaryDirectory(prefix="pyrelrl-krk-seeds-") as tmp:
+        done = run_sweep(
+            TRIAL, trials, tmp, workers=workers, progress=False, backend=backend, address=address
+        )
+    runs = []
+    for trial, folder in zip(trials, folders, strict=True):
+        result = done[trial["id"]]
+        write_policy(result, folder)
+        runs.append({k: v for k, v in result.items() if k not in ("files", "origin")})
+    return runs
+
+
+def seed_trials(
+    seeds: list[int],
+    base: Overrides,
+    eval_every: int,
+    positions: int,
+    eval_seed: int,
+    check_positions: str | int = "all",
+    sizes: Sequence[int] = SIZES,
+) -> list[dict[str, Any]]:
+    """One :func:`seed_trial` per training seed; only the first evaluates periodically."""
+    return [
+        {
+            "id": f"seed{x}",
+            "overrides": [
+                [list(key), value]
+                for key, value in [
+                    *base,
+                    (("seed",), x),
+                    (("training", "eval_every"), eval_every if i == 0 else 0),
+                ]
+            ],
+            "positions": positions,
+            "eval_seed": eval_seed,
+            "check_positions": check_positions,
+            "sizes": list(sizes),
+        }
+        for i, x in enumerate(seeds)
+    ]
 
 
 def select_on_8x8(runs: dict[str, dict[str, Any]]) -> str | None:
@@ -204,7 +317,25 @@ def main() -> None:
         help="training seeds whose transfer tables are reported too ('' for none)",
     )
     ap.add_argument(
-        "--workers", type=int, default=2, help="training seeds run in parallel processes"
+        "--workers", type=int, default=2, help="training seeds run in parallel (default 2)"
+    )
+    ap.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="processes",
+        help="where the seeds run: local processes (default) or Ray (docs/cluster.md)",
+    )
+    ap.add_argument(
+        "--address",
+        metavar="ADDR",
+        default=None,
+        help="with --backend ray: the Ray cluster's address (default: start a local Ray)",
+    )
+    ap.add_argument(
+        "--check-positions",
+        default="all",
+        help="the 8x8 positions each seed is played from to choose one: 'all' (default, every "
+        "won position) or a sample size (a quick run)",
     )
     ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
     ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
@@ -212,6 +343,14 @@ def main() -> None:
     args = ap.parse_args()
     if args.flat_episodes < 0:
         ap.error("--flat-episodes must be 0 (skip) or positive")
+    if args.workers < 1:
+        ap.error("--workers must be at least 1")
+    if args.address is not None and args.backend != "ray":
+        ap.error("--address needs --backend ray")
+    if args.check_positions != "all" and not (
+        args.check_positions.isdigit() and int(args.check_positions) > 0
+    ):
+        ap.error("--check-positions must be 'all' or a positive count")
     if args.plot_only:
         old = json.loads(args.out.read_text())
         plot(
@@ -231,24 +370,22 @@ def main() -> None:
     extras = [int(x) for x in args.extra_seeds.split(",") if x.strip()]
     transfer_seed = args.seed + 11 if args.transfer_seed is None else args.transfer_seed
     seeds = [args.seed, *extras]
-    jobs = [
-        (
-            [*base, (("seed",), x), (("training", "eval_every"), args.eval_every if i == 0 else 0)],
-            args.policy_dir if i == 0 else args.policy_dir / f"seed{x}",
-        )
-        for i, x in enumerate(seeds)
-    ]
-    # One Prolog engine per process: spawn, never fork a process that may hold one.
-    with ProcessPoolExecutor(args.workers, mp_context=get_context("spawn")) as pool:
-        futures = [
-            pool.submit(train_and_transfer, o, d, args.transfer_positions, transfer_seed)
-            for o, d in jobs
-        ]
-        runs = []
-        for x, f in zip(seeds, futures, strict=True):
-            runs.append(f.result())
-            rates = " ".join(f"{r['mate_rate']:.3f}" for r in runs[-1]["transfer"])
-            print(f"seed {x}: transfer 5..12 {rates}", flush=True)
+    check: str | int = "all" if args.check_positions == "all" else int(args.check_positions)
+    trials = seed_trials(
+        seeds, base, args.eval_every, args.transfer_positions, transfer_seed, check
+    )
+    folders = [args.policy_dir, *(args.policy_dir / f"seed{x}" for x in extras)]
+    if args.backend == "ray" and args.address is None:
+        # A local Ray's workers inherit this environment: they import benchmarks.krk from
+        # the checkout whichever folder the driver was started in.
+        old = os.environ.get("PYTHONPATH")
+        os.environ["PYTHONPATH"] = str(ROOT) + (os.pathsep + old if old else "")
+    runs = train_seeds(
+        trials, folders, workers=args.workers, backend=args.backend, address=args.address
+    )
+    for x, one in zip(seeds, runs, strict=True):
+        rates = " ".join(f"{r['mate_rate']:.3f}" for r in one["transfer"])
+        print(f"seed {x}: transfer 5..12 {rates}", flush=True)
     main_run = runs[0]
     rep = main_run["report"]
     rel_curve = rep["curve"]

@@ -1,4 +1,4 @@
-"""Domain-independent commands: ``domains``, ``train``, ``eval``, ``check``, ``demo``,
+"""Domain-independent commands: ``domains``, ``train``, ``sweep``, ``eval``, ``check``, ``demo``,
 ``repl`` (:mod:`pyrelrl.repl`), ``plot`` (:mod:`pyrelrl.plots`), and ``explain`` / ``model``
 (registered from :mod:`pyrelrl.explain_cli`).
 
@@ -17,6 +17,7 @@ from typing import Any
 
 from pyrelrl import registry
 from pyrelrl.errors import ConfigError, InputError
+from pyrelrl.experiments.sweep import BACKENDS
 from pyrelrl.fileio import atomic_write_text
 
 
@@ -70,6 +71,27 @@ def register(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--json", type=Path, help="write the figures here")
     ev.add_argument("--quiet", action="store_true")
     ev.set_defaults(func=cmd_eval)
+
+    sw = sub.add_parser(
+        "sweep",
+        help="train configurations x seeds in parallel (local processes or a Ray cluster)",
+        description="One training run per configuration and seed, each as `pyrelrl train` "
+        "would run it, as trials of a crash-proof sweep: run it again after a crash and "
+        "only the unfinished runs run. Every run's folder (policy, learned.pl, "
+        "metrics.jsonl, config.toml) is written by this process into OUT/<config>-seed<S>/, "
+        "so Ray workers need no shared disk (docs/cluster.md).",
+    )
+    sw.add_argument("configs", nargs="+", type=Path, help="training TOML files")
+    sw.add_argument("--seeds", type=int, nargs="+", default=[0], help="seeds (default 0)")
+    sw.add_argument("--out", type=Path, required=True, help="folder of the run folders")
+    add_set_option(sw, "override a key of every configuration (TOML value syntax)")
+    sw.add_argument("--workers", type=int, default=2, help="parallel runs (default 2)")
+    sw.add_argument("--backend", choices=BACKENDS, default="processes")
+    sw.add_argument(
+        "--address", metavar="ADDR", help="with --backend ray: the cluster (default: local Ray)"
+    )
+    sw.add_argument("--quiet", action="store_true", help="no progress bar")
+    sw.set_defaults(func=cmd_sweep)
 
     demo = sub.add_parser(
         "demo", help="short training and evaluation of every domain that has a demo part"
@@ -189,6 +211,39 @@ def cmd_train(args: argparse.Namespace) -> int:
         f"({t['induced_by_teacher']} induced by the teacher during training); "
         f"policy in {args.out}"
     )
+    return 0
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from pyrelrl.experiments.sweep import run_sweep, write_run_files
+
+    if args.workers < 1:
+        raise InputError("--workers must be at least 1")
+    trials = []
+    for path in args.configs:
+        for seed in args.seeds:
+            overrides = [*args.overrides, f"seed={seed}"]
+            _load_config(None, path, overrides)  # every error before the first run starts
+            trials.append(
+                {
+                    "id": f"{path.stem}-seed{seed}",
+                    "config": str(path.resolve()),
+                    "overrides": overrides,
+                }
+            )
+    results = run_sweep(
+        "pyrelrl.experiments.sweep:train_trial",
+        trials,
+        args.out / "trials",
+        workers=args.workers,
+        progress=not args.quiet,
+        backend=args.backend,
+        address=args.address,
+    )
+    for trial in trials:
+        result = results[trial["id"]]
+        folder = write_run_files(result, args.out / trial["id"])
+        print(f"{trial['id']}: {result['training']['episodes']} episodes -> {folder}")
     return 0
 
 

@@ -48,7 +48,7 @@ log "installing pyrelrl and its extras into .venv"
 # The core needs numpy, janus-swi and pyswip; make test and make demo need every domain's
 # simulator (the flight and robot extras) and the tools the tests exercise.
 .venv/bin/python -m pip install --disable-pip-version-check -q \
-  -e ".[dev,plot,teleop,flight,robot,tensorboard]" >&2
+  -e ".[dev,plot,teleop,flight,robot,tensorboard,sweep]" >&2
 .venv/bin/python -c 'import janus_swi, pyswip, jsbsim, pymunk, numpy, tensorboardX' \
   || { log "the installed packages do not import"; exit 1; }
 log "ready"

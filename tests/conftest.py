@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import collections
+import os
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
 from pyrelrl.engine import BACKENDS, get_prolog
 
-TOY_RULES = Path(__file__).resolve().parent.parent / "examples" / "gridworld" / "rules.pl"
+ROOT = Path(__file__).resolve().parent.parent
+TOY_RULES = ROOT / "examples" / "gridworld" / "rules.pl"
 _backend_counts: collections.Counter[str] = collections.Counter()
 
 
@@ -23,6 +26,26 @@ def backend(request: pytest.FixtureRequest) -> str:
 @pytest.fixture
 def prolog(backend: str):
     return get_prolog(backend)
+
+
+@pytest.fixture(scope="module")
+def local_ray() -> Iterator[None]:
+    """One real local Ray of 2 CPUs for a test module (starting one costs seconds);
+    ``run_sweep`` uses an initialised Ray as it is. Its workers inherit the environment, so
+    the checkout goes first on their PYTHONPATH: they import tests.*, examples.* and
+    benchmarks.* trial functions from it."""
+    ray = pytest.importorskip("ray")
+    old = os.environ.get("PYTHONPATH")
+    os.environ["PYTHONPATH"] = str(ROOT) + (os.pathsep + old if old else "")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        yield
+    finally:
+        ray.shutdown()
+        if old is None:
+            os.environ.pop("PYTHONPATH", None)
+        else:
+            os.environ["PYTHONPATH"] = old
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):  # noqa: ARG001

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from pyrelrl.core_cli import add_set_option
 from pyrelrl.errors import ConfigError, PyrelrlError
+from pyrelrl.experiments.sweep import BACKENDS
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
@@ -25,6 +26,14 @@ if TYPE_CHECKING:
 
 WORKERS_HELP = "fly the trials in N processes (same numbers as serial; default 1)"
 POLICY_HELP = "policy folder (default: the shipped exp1_compact)"
+BACKEND_HELP = "where --workers > 1 runs the trials: local processes or Ray (default processes)"
+ADDRESS_HELP = "with --backend ray: the Ray cluster's address (default: start a local Ray)"
+
+
+def _backend_options(sp: argparse.ArgumentParser) -> None:
+    """``--backend`` and ``--address`` of the commands that run sweeps (docs/cluster.md)."""
+    sp.add_argument("--backend", choices=BACKENDS, default="processes", help=BACKEND_HELP)
+    sp.add_argument("--address", metavar="ADDR", default=None, help=ADDRESS_HELP)
 
 
 def _mission(ref: str | None, default: str) -> Mission:
@@ -158,6 +167,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
             seed=args.seed,
             progress=not args.quiet,
             workers=args.workers,
+            backend=args.backend,
+            address=args.address,
         )
     _write_json(args.json, result)
     print(
@@ -183,6 +194,8 @@ def cmd_tables(args: argparse.Namespace) -> int:
             seed=args.seed,
             progress=not args.quiet,
             workers=args.workers,
+            backend=args.backend,
+            address=args.address,
         )
     text = format_tables(result)
     print(text)
@@ -287,6 +300,7 @@ def register(subparsers: Any) -> None:
     e.add_argument("--trials", type=_positive, default=100)
     e.add_argument("--json", metavar="OUT", help="write the JSON here (default: stdout)")
     e.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
+    _backend_options(e)
     e.set_defaults(func=cmd_eval)
 
     tb = sub.add_parser("tables", help="the chapter's Tables 1 and 2 beside ours")
@@ -297,6 +311,7 @@ def register(subparsers: Any) -> None:
     tb.add_argument("--json", metavar="OUT")
     tb.add_argument("--text", metavar="OUT")
     tb.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
+    _backend_options(tb)
     tb.set_defaults(func=cmd_tables)
 
     pl = sub.add_parser("plot", help="expert trace vs learned policy (Figures 3 and 6)")

@@ -99,6 +99,8 @@ def _parallel_outcomes(
     seed: int,
     workers: int,
     progress: bool,
+    backend: str = "processes",
+    address: str | None = None,
 ) -> list[dict[str, Any]]:
     chunks = [list(range(trials))[k :: workers * 4] for k in range(min(trials, workers * 4))]
     jobs: list[dict[str, Any]] = [
@@ -114,7 +116,15 @@ def _parallel_outcomes(
         for k, chunk in enumerate(chunks)
     ]
     with tempfile.TemporaryDirectory(prefix="pyrelrl-eval-") as tmp:
-        done = run_sweep(f"{__name__}:fly_trials", jobs, tmp, workers=workers, progress=progress)
+        done = run_sweep(
+            f"{__name__}:fly_trials",
+            jobs,
+            tmp,
+            workers=workers,
+            progress=progress,
+            backend=backend,
+            address=address,
+        )
     by_trial: dict[int, dict[str, Any]] = {}
     for job in jobs:
         by_trial.update(zip(job["trials"], done[job["id"]], strict=True))
@@ -154,11 +164,14 @@ def evaluate(
     seed: int = 0,
     progress: bool = False,
     workers: int = 1,
+    backend: str = "processes",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Fly ``trials`` times; percentages over goals and trials (unreached goals are misses).
 
     ``config`` is the policy's (rule set, aircraft); with ``workers`` > 1 the trials run in
-    that many processes, which load the policy from its folder.
+    that many processes, which load the policy from its folder; ``backend`` and ``address``
+    go to :func:`~pyrelrl.experiments.sweep.run_sweep` (``"ray"``: Ray's workers).
     """
     n = len(mission.waypoints)
     t0 = time.monotonic()
@@ -166,7 +179,7 @@ def evaluate(
         if policy.folder is None:
             raise InputError("parallel evaluation needs a policy folder (workers load it)")
         outcomes = _parallel_outcomes(
-            policy.folder, mission, turbulence, trials, seed, workers, progress
+            policy.folder, mission, turbulence, trials, seed, workers, progress, backend, address
         )
     else:
         outcomes = _serial_outcomes(policy, config, mission, turbulence, trials, seed, progress)

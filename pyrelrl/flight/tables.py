@@ -41,6 +41,8 @@ def tables(
     seed: int = 0,
     progress: bool = False,
     workers: int = 1,
+    backend: str = "processes",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Tables 1 and 2 (all turbulence levels) with the chapter's figures beside ours."""
     out: dict[str, Any] = {"trials": trials, "seed": seed, "policy": str(policy.folder)}
@@ -59,6 +61,8 @@ def tables(
                 seed=seed,
                 progress=progress,
                 workers=workers,
+                backend=backend,
+                address=address,
             )
             ch = chapter[level] if len(chapter[level]) == len(mission.waypoints) else None
             r["chapter_per_goal"] = ch

@@ -50,7 +50,14 @@ MODEL_LINE = (
 )
 """The last directive of ``load.pl``: the folder's ``model.pl``, when it has one."""
 
-__all__ = ["GREEDY_RULE", "MODEL_LINE", "export_policy", "load_tables", "policy_entries"]
+__all__ = [
+    "GREEDY_RULE",
+    "MODEL_LINE",
+    "export_policy",
+    "load_tables",
+    "policy_entries",
+    "relocated",
+]
 
 
 def policy_entries(tables: Mapping[str, QTable]) -> list[Term]:
@@ -116,14 +123,7 @@ def export_policy(
     )
     extras = [_rel(p, folder) for p in domain.extras]
     rules = _rel(domain.rules, folder)
-    files = [_rel(prolog_dir() / "relrl.pl", folder), rules, LEARNED_FILE, *extras, POLICY_FILE]
-    atomic_write_text(
-        folder / LOAD_FILE,
-        f"%  Loads this policy into a plain SWI-Prolog:  swipl {LOAD_FILE}\n"
-        f"%  then e.g.  ?- relrl:best_action({domain.module}, Kind, State, Id, Moves).\n"
-        + "".join(f":- ensure_loaded({_atom(f)}).\n" for f in files)
-        + MODEL_LINE,
-    )
+    atomic_write_text(folder / LOAD_FILE, _load_text(domain.module, rules, extras, folder))
     if config is not None:
         atomic_write_text(folder / CONFIG_FILE, config.to_toml())
     name = domain_name or (config.domain if config is not None else domain.module)
@@ -141,5 +141,39 @@ def export_policy(
         "q_entries": {k: len(q) for k, q in sorted(tables.items())},
     }
     data.update(meta or {})
-    atomic_write_text(folder / META_FILE, json.dumps(data, indent=1, default=str) + "\n")
+    atomic_write_text(folder / META_FILE, _meta_text(data))
     return folder
+
+
+def _meta_text(data: Mapping[str, Any]) -> str:
+    return json.dumps(data, indent=1, default=str) + "\n"
+
+
+def _load_text(module: str, rules: str, extras: list[str], folder: Path) -> str:
+    """``load.pl`` of a policy folder whose rules and extra rules are at these paths
+    (relative to ``folder``)."""
+    files = [_rel(prolog_dir() / "relrl.pl", folder), rules, LEARNED_FILE, *extras, POLICY_FILE]
+    return (
+        f"%  Loads this policy into a plain SWI-Prolog:  swipl {LOAD_FILE}\n"
+        f"%  then e.g.  ?- relrl:best_action({module}, Kind, State, Id, Moves).\n"
+        + "".join(f":- ensure_loaded({_atom(f)}).\n" for f in files)
+        + MODEL_LINE
+    )
+
+
+def relocated(files: Mapping[str, str], origin: str | Path, folder: str | Path) -> dict[str, str]:
+    """The text files of a policy folder written at ``origin`` (on another machine, say),
+    as they must read at ``folder``: the rules and extra rules, which ``policy.json`` and
+    ``load.pl`` name relative to the folder, are named relative to the new place (they are
+    at the same absolute path: a checkout at the same place on every node)."""
+    if META_FILE not in files:
+        return dict(files)
+    origin, folder = Path(origin), Path(folder)
+    meta = json.loads(files[META_FILE])
+    meta["rules"] = _rel(origin / meta["rules"], folder)
+    meta["extra_rules"] = [_rel(origin / p, folder) for p in meta["extra_rules"]]
+    out = dict(files)
+    out[META_FILE] = _meta_text(meta)
+    if LOAD_FILE in files:
+        out[LOAD_FILE] = _load_text(meta["module"], meta["rules"], meta["extra_rules"], folder)
+    return out

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from pyrelrl.core_cli import add_set_option
 from pyrelrl.errors import ConfigError
+from pyrelrl.experiments.sweep import BACKENDS
 from pyrelrl.fileio import atomic_write_text
 
 if TYPE_CHECKING:
@@ -112,11 +113,52 @@ def register(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--json", type=Path, default=None, help="write the results here")
     ev.set_defaults(func=cmd_eval)
 
-    ex = rsub.add_parser("experiments", help="the chapter's 120 experiments, table and plots")
+    ex = rsub.add_parser(
+        "experiments",
+        help="the chapter's 120 experiments, table and plots",
+        description="Every map x policy (one trial each: the planner expert's runs and the "
+        "policy in both modes); with --workers N or --backend ray the trials run in parallel "
+        "and the outputs are the serial run's (docs/cluster.md).",
+    )
     ex.add_argument("--out", type=Path, default=Path("runs/robot_experiments"))
     ex.add_argument("--navigate-policy", type=Path, default=None)
     ex.add_argument("--follow-policy", type=Path, default=None)
     ex.add_argument("--no-plots", action="store_true")
+    ex.add_argument(
+        "--maps",
+        nargs="+",
+        default=None,
+        metavar="MAP",
+        help="shipped map names or map files (default: map1 map2 map3)",
+    )
+    ex.add_argument(
+        "--tasks",
+        type=_positive,
+        default=None,
+        metavar="N",
+        help="only the first N tasks of each kind on each map (a quick run; default all)",
+    )
+    ex.add_argument(
+        "--workers",
+        type=_positive,
+        default=1,
+        metavar="N",
+        help="run the map x policy trials in N processes (same outputs; default 1)",
+    )
+    ex.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="processes",
+        help="where the trials run: local processes (default) or Ray",
+    )
+    ex.add_argument(
+        "--address",
+        metavar="ADDR",
+        default=None,
+        help="with --backend ray: the Ray cluster's address (default: a local Ray of "
+        "--workers CPUs)",
+    )
+    ex.add_argument("--no-progress", action="store_true")
     ex.add_argument(
         "--from",
         dest="from_json",
@@ -126,6 +168,17 @@ def register(sub: argparse._SubParsersAction) -> None:
         "into --out",
     )
     ex.set_defaults(func=cmd_experiments)
+
+
+def _positive(text: str) -> int:
+    """An argparse type: an integer of at least 1."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, not {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, not {v}")
+    return v
 
 
 def _path(text: str) -> str:
@@ -265,7 +318,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 
 def cmd_experiments(args: argparse.Namespace) -> int:
-    from pyrelrl.robot.experiments import run_experiments
+    from pyrelrl.robot.experiments import MAPS, run_experiments
     from pyrelrl.robot.figures import bar_figures, read_experiments
     from pyrelrl.robot.spec import shipped_policy
 
@@ -277,7 +330,19 @@ def cmd_experiments(args: argparse.Namespace) -> int:
         "navigate": args.navigate_policy or shipped_policy("navigate"),
         "follow": args.follow_policy or shipped_policy("follow"),
     }
-    summary = run_experiments(args.out, policies, plots=not args.no_plots)
+    if args.address is not None and args.backend != "ray":
+        raise ConfigError("--address needs --backend ray")
+    summary = run_experiments(
+        args.out,
+        policies,
+        maps=tuple(args.maps or MAPS),
+        plots=not args.no_plots,
+        progress=not args.no_progress,
+        tasks=args.tasks,
+        workers=args.workers,
+        backend=args.backend,
+        address=args.address,
+    )
     print(summary["table"])
     print(
         f"written: {args.out}/experiments.json, summary.md"

@@ -1,19 +1,34 @@
 """The chapter's 120 experiments: every map x (10 navigate + 10 follow tasks) x (discrete,
 continuous) with the policies learned on map1; a summary JSON, a Markdown table, the paths
-and the bar charts of Figures 11-12 (:mod:`pyrelrl.robot.figures`)."""
+and the bar charts of Figures 11-12 (:mod:`pyrelrl.robot.figures`).
+
+One map x policy is one trial (:func:`experiment_trial`): the planner expert's runs and the
+policy in both modes. With ``workers`` > 1 or ``backend="ray"`` the trials run through
+:func:`~pyrelrl.experiments.sweep.run_sweep` (each worker loads the policy with its own
+Prolog); the driver writes every output file, so the outputs equal the serial run's.
+"""
 
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from pyrelrl.experiments.sweep import BACKENDS, run_sweep
 from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.learn import Policy
 from pyrelrl.progress import Progress
-from pyrelrl.robot.evaluation import MODES, evaluate_policy, expert_runs, summary, task_row
+from pyrelrl.robot.evaluation import (
+    MODES,
+    evaluate_policy,
+    expert_runs,
+    kind_tasks,
+    summary,
+    task_row,
+)
 from pyrelrl.robot.figures import bar_figures
 from pyrelrl.robot.lwr import read_lwr
 from pyrelrl.robot.maps import RobotMap, load_map
@@ -21,6 +36,47 @@ from pyrelrl.robot.run import leader_route_score
 from pyrelrl.robot.state import task_kind
 
 MAPS = ("map1", "map2", "map3")
+TRIAL = f"{__name__}:experiment_trial"
+
+
+def experiment_trial(trial: dict[str, Any]) -> str:
+    """One map x policy (``trial["map"]`` to load, named ``trial["name"]`` in the summary,
+    ``trial["kind"]``, ``trial["policy"]`` folder, ``trial["tasks"]``: the first that many
+    tasks of the kind, or all): the expert's and the policy's runs, ``experts``, ``results``
+    (one per mode) and ``paths``, as JSON text (:func:`_trial_figures` reads it)."""
+    m = load_map(trial["map"])
+    kind, folder = trial["kind"], Path(trial["policy"])
+    ids = kind_tasks(m, kind)[: trial.get("tasks")]
+    experts: list[dict[str, Any]] = []
+    results: list[dict[str, Any]] = []
+    # One open Domain per module: the policy is closed before the next trial loads one.
+    with Policy.load(folder) as pol:
+        lwr = read_lwr(folder)
+        exp = expert_runs(m, kind, ids)
+        erows = [task_row(i, r) for i, r in sorted(exp.items())]
+        experts.append({"map": trial["name"], "task": kind, "mode": "expert", **summary(erows)})
+        if task_kind(kind) == "follow":
+            experts.append(_leader_route_summary(m, kind, sorted(exp)))
+        paths: dict[str, Any] = {"expert": [exp[i].path.tolist() for i in sorted(exp)]}
+        for mode in MODES:
+            res = evaluate_policy(pol, m, mode, lwr=lwr, tasks=ids, experts=exp, keep_paths=True)
+            paths[mode] = res.pop("paths")
+            results.append(res)
+    # Text, not a dict: a sweep stores results with sorted keys, and experiments.json keeps
+    # the evaluation's own key order.
+    return json.dumps({"experts": experts, "results": results, "paths": paths})
+
+
+def _trial_figures(text: str) -> dict[str, Any]:
+    """What :func:`experiment_trial` returned, read back (keys in their order)."""
+    figures: dict[str, Any] = json.loads(text)
+    return figures
+
+
+def _map_ref(name: str) -> str:
+    """A map as a worker loads it: a map file made absolute (a worker's folder may differ)."""
+    p = Path(name)
+    return str(p.resolve()) if p.exists() else name
 
 
 def run_experiments(
@@ -29,37 +85,47 @@ def run_experiments(
     maps: tuple[str, ...] = MAPS,
     plots: bool = True,
     progress: bool = True,
+    *,
+    tasks: int | None = None,
+    workers: int = 1,
+    backend: str = "processes",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Every map x policy (by task kind) x mode, beside the planner expert and, for follow,
     the leader's own route; writes ``experiments.json``, ``summary.md`` and the plots
-    (``paths_<map>_<task>.png``, ``bars_<task>.png``)."""
+    (``paths_<map>_<task>.png``, ``bars_<task>.png``).
+
+    ``tasks``: only the first that many tasks of each kind on each map (a quick run).
+    ``workers`` > 1 or ``backend="ray"`` (at ``address``, else a local Ray of ``workers``
+    CPUs) runs the map x policy trials in parallel; the files are the serial run's.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, not {backend!r}")
+    if tasks is not None and tasks < 1:
+        raise ValueError(f"tasks must be at least 1, not {tasks}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    units = [(name, kind, folder) for name in maps for kind, folder in policies.items()]
+    trials: list[dict[str, Any]] = [
+        {
+            "id": f"{k}-{name}-{kind}",
+            "name": name,
+            "map": _map_ref(name),
+            "kind": kind,
+            "policy": str(Path(folder).resolve()),
+            "tasks": tasks,
+        }
+        for k, (name, kind, folder) in enumerate(units)
+    ]
+    done = _run_trials(trials, workers, backend, address, progress)
     results: list[dict[str, Any]] = []
     expert_summary: list[dict[str, Any]] = []
-    bar = Progress(len(maps) * len(policies) * len(MODES), "experiments", enabled=progress)
     all_paths: dict[tuple[str, str], dict[str, Any]] = {}
-    for name in maps:
-        m = load_map(name)
-        for kind, folder in policies.items():
-            # One open Domain per module: each policy is closed before the next loads.
-            with Policy.load(folder) as pol:
-                lwr = read_lwr(folder)
-                exp = expert_runs(m, kind)
-                erows = [task_row(i, r) for i, r in sorted(exp.items())]
-                expert_summary.append(
-                    {"map": name, "task": kind, "mode": "expert", **summary(erows)}
-                )
-                if task_kind(kind) == "follow":
-                    expert_summary.append(_leader_route_summary(m, kind, sorted(exp)))
-                entry: dict[str, Any] = {"expert": [exp[i].path.tolist() for i in sorted(exp)]}
-                for mode in MODES:
-                    res = evaluate_policy(pol, m, mode, lwr=lwr, experts=exp, keep_paths=True)
-                    entry[mode] = res.pop("paths")
-                    results.append(res)
-                    bar.update(1, success=res["success_rate"])
-            all_paths[(name, kind)] = entry
-    bar.close()
+    for trial, (name, kind, _folder) in zip(trials, units, strict=True):
+        one = _trial_figures(done[trial["id"]])
+        results.extend(one["results"])
+        expert_summary.extend(one["experts"])
+        all_paths[(name, kind)] = one["paths"]
     table = summary_table(results, expert_summary)
     data = {
         "results": results,
@@ -73,6 +139,34 @@ def run_experiments(
         plot_paths(out, all_paths)
         bar_figures(data, out)
     return data
+
+
+def _run_trials(
+    trials: list[dict[str, Any]], workers: int, backend: str, address: str | None, progress: bool
+) -> dict[str, Any]:
+    """{id: result}: in this process one after the other (``workers`` 1, local processes),
+    else through :func:`run_sweep`, whose result files go to a temporary folder (the
+    trials name policy folders, not their contents, so stored results must not outlive
+    the run)."""
+    if workers <= 1 and backend == "processes":
+        bar = Progress(len(trials), "experiments", enabled=progress)
+        done: dict[str, Any] = {}
+        for t in trials:
+            done[t["id"]] = experiment_trial(t)
+            rates = [r["success_rate"] for r in _trial_figures(done[t["id"]])["results"]]
+            bar.update(1, success=float(np.mean(rates)))
+        bar.close()
+        return done
+    with tempfile.TemporaryDirectory(prefix="pyrelrl-robot-experiments-") as tmp:
+        return run_sweep(
+            TRIAL,
+            trials,
+            tmp,
+            workers=workers,
+            progress=progress,
+            backend=backend,
+            address=address,
+        )
 
 
 def _leader_route_summary(robot_map: RobotMap, kind: str, ids: list[int]) -> dict[str, Any]:
