@@ -38,7 +38,6 @@ sys.path.insert(0, str(ROOT))
 
 from pyrelrl.fileio import atomic_write_text  # noqa: E402
 from pyrelrl.krk.evaluation import _figures, canonical_won_positions, evaluate_on  # noqa: E402
-from pyrelrl.krk.relational import KIND  # noqa: E402
 from pyrelrl.krk.spec import tablebase  # noqa: E402
 from pyrelrl.learn import Policy  # noqa: E402
 from pyrelrl.learn.evaluation import evaluate  # noqa: E402
@@ -159,9 +158,6 @@ def eval8(subset: int, workers: int, full: bool, blocks: int = 8) -> dict[str, A
     rows: list[dict[str, Any]] = []
     step = -(-len(starts) // blocks)
     with Policy.load(POLICY) as pol:
-        # What evaluate_on does first (once per evaluation; the old path's r-states are
-        # objects of their own either way).
-        pol.domain.share_rstates(pol.tables[KIND])  # type: ignore[attr-defined]
         for b, first in enumerate(range(0, len(starts), step)):
             block = starts[first : first + step]
             got = {}

@@ -422,3 +422,14 @@ two(_, _, V) :- member(V, [x, y]).
 {hook}
 r_action(1, k, S, go, S2) :- f(S, a), transition(k, S, go, S2), {name}(S, S2, x).
 """
+
+
+def test_a_q_table_read_back_shares_the_domains_r_states(toy):
+    """Q-tables from files and the Domain's answers hold one object per r-state, so the
+    greedy rule's lookups find their keys by identity."""
+    rs, _ = toy.rstate_and_actions("nav", grid(1, 4, 3, 3))
+    q = QTable()
+    q[rs, 3] = 0.5
+    again = QTable.from_json(q.to_json())
+    (key, rid), value = next(iter(again.values.items()))
+    assert key is rs and (rid, value) == (3, 0.5)

@@ -19,7 +19,6 @@ import numpy as np
 
 from pyrelrl.errors import InputError
 from pyrelrl.krk.board import Move, Position, transform_position
-from pyrelrl.krk.fastpath import KRKDomain
 from pyrelrl.krk.game import MATE, ROOK_CAPTURED, STALEMATE, TIMEOUT
 from pyrelrl.krk.relational import KIND, KRKEnv
 from pyrelrl.krk.tablebase import Tablebase
@@ -140,8 +139,6 @@ def evaluate_on(
         )
         return _figures(policy, tb, starts, rows, defence, avoid_revisits, positions == "all", t0)
     env = KRKEnv(tb, defence=defence, max_moves=max_moves)
-    if isinstance(policy.domain, KRKDomain):
-        policy.domain.share_rstates(policy.tables[KIND])
     plies: list[list[tuple[Position, Move]]] = []
 
     def keep_plies(_j: int, _res: EpisodeResult) -> None:
@@ -221,8 +218,6 @@ def eval_slice(trial: dict[str, Any]) -> dict[str, Any]:
         policy = _WORKER_POLICIES[folder] = Policy.load(folder)
     tb = tablebase(int(trial["size"]))
     env = KRKEnv(tb, defence=trial["defence"], max_moves=int(trial["max_moves"]))
-    if isinstance(policy.domain, KRKDomain):
-        policy.domain.share_rstates(policy.tables[KIND])
     ev = evaluate(
         env,
         policy,

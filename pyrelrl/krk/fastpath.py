@@ -12,8 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from pyrelrl.engine import Prolog, Term, Var, qualified, t, to_key
-from pyrelrl.learn import Domain, QTable
-from pyrelrl.learn.domain import RState
+from pyrelrl.learn import Domain
+from pyrelrl.learn.domain import RState, canonical_rstate
 from pyrelrl.paths import domain_dir
 
 Answer = tuple[RState, dict[int, list[Any]]]
@@ -59,24 +59,7 @@ class KRKDomain(Domain):
         self.prolog.consult(fast_rules_path())
         self._moves: dict[int, Term] = {}
         self._rstates: dict[int, RState] = {}
-        self._shared: dict[RState, RState] = {}
-        self._shared_table: tuple[int, int] | None = None
         self._apply = _janus_apply(self.prolog)
-
-    def share_rstates(self, q: QTable) -> None:
-        """Make ``q``'s keys and this domain's answers share one object per r-state (equal
-        keys, same order and values): the greedy rule's lookups then compare by identity
-        instead of term by term. Cached answers are kept (with the shared objects)."""
-        if self._shared_table == (id(q), len(q.values)):
-            return  # done for this table already (every evaluation of a policy asks)
-        shared = self._shared
-        values = {(shared.setdefault(s, s), a): v for (s, a), v in q.values.items()}
-        q.values.clear()
-        q.values.update(values)
-        self._rstates = {r: shared.setdefault(s, s) for r, s in self._rstates.items()}
-        for key, (s, app) in list(self._cache.items()):
-            self._cache[key] = (shared.setdefault(s, s), app)
-        self._shared_table = (id(q), len(q.values))
 
     def rstate_and_actions(self, kind: str, state: Any) -> Answer:
         """As :meth:`Domain.rstate_and_actions`; the same answers, through ``krk_fast``."""
@@ -116,8 +99,7 @@ class KRKDomain(Domain):
         if rstate is None:
             row = self.prolog.query_once(qualified("relrl", t("interned", r, Var("T"))))
             assert row is not None
-            rstate = to_key(row["T"])
-            rstate = self._rstates[r] = self._shared.setdefault(rstate, rstate)
+            rstate = self._rstates[r] = canonical_rstate(to_key(row["T"]))
         moves = self._moves
         app: dict[int, list[Any]] = {}
         i, end = 1, len(flat)

@@ -53,7 +53,18 @@ class HashedRState(tuple):
 
     def __reduce__(self) -> tuple[Any, ...]:
         # A str's hash differs between processes: recompute it where the r-state arrives.
-        return (HashedRState, (tuple(self),))
+        return (canonical_rstate, (tuple(self),))
+
+
+_CANONICAL: dict[HashedRState, HashedRState] = {}
+
+
+def canonical_rstate(relations: Iterable[Any]) -> HashedRState:
+    """This process's one :class:`HashedRState` of these relations. Every Domain's answers
+    and every Q-table read from a file use it, so a Q-table lookup finds its key by identity
+    instead of comparing the r-states relation by relation."""
+    rstate = HashedRState(relations)
+    return _CANONICAL.setdefault(rstate, rstate)
 
 
 """An r-state: the sorted tuple of ground ``feature(value)`` terms."""
@@ -328,7 +339,7 @@ class Domain:
             value = row["T"]
             # Numbered lists are r-states (sorted relations); anything else is an action.
             self._interned[row["N"]] = (
-                HashedRState(to_key(value)) if isinstance(value, list | tuple) else value
+                canonical_rstate(to_key(value)) if isinstance(value, list | tuple) else value
             )
 
     def applicable(self, kind: str, state: Any) -> dict[int, list[Any]]:

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import String, Term
-from pyrelrl.learn.domain import RState
+from pyrelrl.learn.domain import RState, canonical_rstate
 
 
 class QTable:
@@ -68,7 +68,7 @@ class QTable:
     def from_json(cls, data: dict[str, Any]) -> QTable:
         table = cls(float(data["initial"]))
         for s, a, q in data["entries"]:
-            table.values[(tuple(term_from_json(s)), int(a))] = float(q)
+            table.values[(canonical_rstate(term_from_json(s)), int(a))] = float(q)
         return table
 
 
