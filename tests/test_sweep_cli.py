@@ -69,3 +69,10 @@ def test_sweep_refuses_a_bad_configuration_before_any_run(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "nonsense" in err and "bad.toml" in err
     assert not (tmp_path / "o").exists()
+
+
+def test_an_address_without_the_ray_backend_is_refused(tmp_path, capsys):
+    out = tmp_path / "o"
+    argv = ["sweep", str(CONFIG), "--address", "head:6379", "--out", str(out), "--quiet"]
+    assert main(argv) == 2
+    assert "--backend ray" in capsys.readouterr().err

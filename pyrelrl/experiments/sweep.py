@@ -28,6 +28,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
+from pyrelrl.errors import ConfigError
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.progress import Progress
 
@@ -95,6 +96,14 @@ class _WorkerLost(Exception):
     """A Ray worker died for good on some trials; they are run again."""
 
 
+def check_backend(backend: str, address: str | None) -> None:
+    """Refuse an unknown backend, and a cluster address for anything but Ray."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, not {backend!r}")
+    if address is not None and backend != "ray":
+        raise ConfigError("--address (a Ray cluster) needs --backend ray")
+
+
 def run_sweep(
     target: str,
     trials: Sequence[dict[str, Any]],
@@ -114,8 +123,7 @@ def run_sweep(
     ``"auto"`` or ``"HEAD:6379"``), or without one a local Ray of ``workers`` CPUs (an
     already initialised Ray is used as it is). Results land in the same files either way.
     """
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {BACKENDS}, not {backend!r}")
+    check_backend(backend, address)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     ids = [str(t["id"]) for t in trials]

@@ -18,7 +18,7 @@ import numpy as np
 
 from pyrelrl.engine import Prolog
 from pyrelrl.errors import InputError
-from pyrelrl.experiments.sweep import run_sweep
+from pyrelrl.experiments.sweep import check_backend, run_sweep
 from pyrelrl.flight.fly import FlightResult, fly_mission
 from pyrelrl.flight.mission import Mission, parse_mission
 from pyrelrl.flight.pilot import PolicyPilot
@@ -173,6 +173,7 @@ def evaluate(
     that many processes, which load the policy from its folder; ``backend`` and ``address``
     go to :func:`~pyrelrl.experiments.sweep.run_sweep` (``"ray"``: Ray's workers).
     """
+    check_backend(backend, address)
     n = len(mission.waypoints)
     t0 = time.monotonic()
     if workers > 1 and trials > 1:

@@ -330,8 +330,6 @@ def cmd_experiments(args: argparse.Namespace) -> int:
         "navigate": args.navigate_policy or shipped_policy("navigate"),
         "follow": args.follow_policy or shipped_policy("follow"),
     }
-    if args.address is not None and args.backend != "ray":
-        raise ConfigError("--address needs --backend ray")
     summary = run_experiments(
         args.out,
         policies,

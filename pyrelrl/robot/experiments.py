@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from pyrelrl.experiments.sweep import BACKENDS, run_sweep
+from pyrelrl.experiments.sweep import check_backend, run_sweep
 from pyrelrl.fileio import atomic_savefig, atomic_write_text
 from pyrelrl.learn import Policy
 from pyrelrl.progress import Progress
@@ -99,8 +99,7 @@ def run_experiments(
     ``workers`` > 1 or ``backend="ray"`` (at ``address``, else a local Ray of ``workers``
     CPUs) runs the map x policy trials in parallel; the files are the serial run's.
     """
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {BACKENDS}, not {backend!r}")
+    check_backend(backend, address)
     if tasks is not None and tasks < 1:
         raise ValueError(f"tasks must be at least 1, not {tasks}")
     out = Path(out)

@@ -75,4 +75,4 @@ def test_address_without_ray_is_refused(
     cli: Any, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert cli(["robot", "experiments", "--out", str(tmp_path), "--address", "head:6379"]) == 2
-    assert "--address needs --backend ray" in capsys.readouterr().err
+    assert "--address (a Ray cluster) needs --backend ray" in capsys.readouterr().err
