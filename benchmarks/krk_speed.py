@@ -97,16 +97,11 @@ def tablebase_rows(sizes: list[int], old_max: int, tmp: Path) -> dict[str, Any]:
     return rows
 
 
-def old_eval_rows(
-    policy: Policy, tb: Any, starts: list[Any], seed: int, first: int
+def _rows(
+    policy: Policy, env: Any, fast: bool, starts: list[Any], seed: int, first: int
 ) -> list[dict[str, Any]]:
-    """The evaluation before issue 24: generic answers (``fast=False``) and the frozen
-    environment of ``benchmarks/baseline/krk_eval.py``."""
-    sys.path.insert(0, str(ROOT / "benchmarks" / "baseline"))
-    from krk_eval import KRKEnv as OldEnv
-
-    policy.domain.fast = False  # type: ignore[attr-defined]
-    env = OldEnv(tb, defence="optimal", max_moves=50)
+    """The greedy evaluation's rows of ``starts`` in ``env``, on the fast or generic path."""
+    policy.domain.fast = fast  # type: ignore[attr-defined]
     return evaluate(
         env,
         policy,
@@ -118,23 +113,24 @@ def old_eval_rows(
     ).rows
 
 
+def old_eval_rows(
+    policy: Policy, tb: Any, starts: list[Any], seed: int, first: int
+) -> list[dict[str, Any]]:
+    """The evaluation before issue 24: generic answers (``fast=False``) and the frozen
+    environment of ``benchmarks/baseline/krk_eval.py``."""
+    sys.path.insert(0, str(ROOT / "benchmarks" / "baseline"))
+    from krk_eval import KRKEnv as OldEnv
+
+    return _rows(policy, OldEnv(tb, defence="optimal", max_moves=50), False, starts, seed, first)
+
+
 def new_eval_rows(
     policy: Policy, tb: Any, starts: list[Any], seed: int, first: int
 ) -> list[dict[str, Any]]:
-    """Today's evaluation (what :func:`evaluate_on` plays, one process; the caller has
-    shared the Q-table's r-states with the domain)."""
+    """Today's evaluation (what :func:`evaluate_on` plays, one process)."""
     from pyrelrl.krk.relational import KRKEnv
 
-    policy.domain.fast = True  # type: ignore[attr-defined]
-    return evaluate(
-        KRKEnv(tb, max_moves=50),
-        policy,
-        starts=[p for p, _ in starts],
-        seed=seed,
-        avoid_revisits=True,
-        no_action_reward=0.0,
-        first=first,
-    ).rows
+    return _rows(policy, KRKEnv(tb, max_moves=50), True, starts, seed, first)
 
 
 def eval8(subset: int, workers: int, full: bool, blocks: int = 8) -> dict[str, Any]:
