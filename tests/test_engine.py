@@ -166,7 +166,7 @@ def test_a_copied_module_replaces_the_original(prolog, backend, tmp_path: Path):
 
 def _lookups(table: dict) -> list:
     """In a fresh process (another str hash seed): find the entries by equal new keys."""
-    from pyrelrl.learn.domain import HashedRState
+    from pyrelrl.learn.rstates import HashedRState
 
     relations = (Term("dist", "far"), Term("orient", "left"))
     return [table.get(Term("f", "a", [1, 2])), table.get((HashedRState(relations), 3))]
@@ -178,7 +178,7 @@ def test_cached_hashes_are_rebuilt_in_another_process():
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor
 
-    from pyrelrl.learn.domain import HashedRState
+    from pyrelrl.learn.rstates import HashedRState
 
     relations = (Term("dist", "far"), Term("orient", "left"))
     rstate = HashedRState(relations)

@@ -13,7 +13,7 @@ from typing import Any
 
 from pyrelrl.engine import Prolog, Term, Var, qualified, t, to_key
 from pyrelrl.learn import Domain
-from pyrelrl.learn.domain import RState, canonical_rstate
+from pyrelrl.learn.rstates import RState, canonical_rstate
 from pyrelrl.paths import domain_dir
 
 Answer = tuple[RState, dict[int, list[Any]]]

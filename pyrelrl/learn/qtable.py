@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.engine import String, Term
-from pyrelrl.learn.domain import RState, canonical_rstate
+from pyrelrl.learn.rstates import RState, canonical_rstate
 
 
 class QTable:
