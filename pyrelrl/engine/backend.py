@@ -1,4 +1,5 @@
-"""What a Prolog backend must do: run one goal term through ``pyrelrl_bridge:run/5``."""
+"""What a Prolog backend must do: run one goal term through ``pyrelrl_bridge:run/5``, and
+the learner's per-step call ``relrl:views/4`` directly."""
 
 from __future__ import annotations
 
@@ -21,3 +22,7 @@ class Backend(Protocol):
         """``relrl:views/4``'s Views directly; raise ``FastPathError`` when it does not
         succeed."""
         ...
+
+
+class FastPathError(Exception):
+    """A fast-path call did not succeed normally; use the generic path for the details."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from pyrelrl.engine.backend import FastPathError
 from pyrelrl.engine.terms import PlValue, String, Term, Var
 
 # Constant query texts: only the bindings carry data. Variables starting with an underscore
@@ -98,7 +99,3 @@ class JanusBackend:
         if rows is None:
             raise FastPathError("relrl:views/4 failed")
         return list(rows)
-
-
-class FastPathError(Exception):
-    """A fast-path call did not succeed normally; use the generic path for the details."""

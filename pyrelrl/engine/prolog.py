@@ -16,7 +16,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from pyrelrl.engine.backend import Backend
+from pyrelrl.engine.backend import Backend, FastPathError
 from pyrelrl.engine.errors import (
     FeatureError,
     MissingPredicateError,
@@ -165,8 +165,6 @@ class Prolog:
         round trip for every kind, through each backend's fast path (errors are re-raised
         as usual). Each element is ``[RStateNo, Ids, ActionNos]`` or the number of an
         answer (``relrl:view_answer/4``)."""
-        from pyrelrl.engine.janus_backend import FastPathError
-
         self._check_thread()
         if not timeout:
             try:

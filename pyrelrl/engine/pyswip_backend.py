@@ -14,6 +14,7 @@ import threading
 from ctypes import POINTER, c_char_p, c_double, c_int, c_int64, c_size_t, c_uint, c_void_p
 from typing import Any
 
+from pyrelrl.engine.backend import FastPathError
 from pyrelrl.engine.terms import PlValue, String, Term, Var
 
 _PL_VARIABLE, _PL_ATOM, _PL_INTEGER, _PL_RATIONAL, _PL_FLOAT = 1, 2, 3, 4, 5
@@ -200,8 +201,6 @@ class PyswipBackend:
     # -- running --------------------------------------------------------------------------
     def views(self, domain: str, kinds: list[str], state: PlValue) -> list[Any]:
         """``relrl:views/4`` called directly (the learner's hot path); see the janus backend."""
-        from pyrelrl.engine.janus_backend import FastPathError
-
         c = self._c
         fid = c.open_frame()
         try:
