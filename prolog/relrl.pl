@@ -11,6 +11,7 @@
             covering_r_action/5,        % +Domain, +Kind, +State, +Action, -Id
             r_action_ids/3,             % +Domain, +Kind, -Ids
             all_r_actions/3,            % +Domain, +Kind, -Clauses
+            r_action_rstate/5,          % +Domain, +Kind, ?Id, -RState, -Action
             consistency/4,              % +Domain, +Kind, +States, -Violations
             clause_text/3,              % +Domain, +Clause, -Text
             policy_facts_text/3,        % +Domain, +Entries, -Text
@@ -882,6 +883,21 @@ add_combo_action(M, K, Atoms, A, Acc0, Acc) :-
         add_r_action(M, K, Clause),
         Acc = [Clause|Acc0]
     ).
+
+%!  r_action_rstate(+Domain, +Kind, ?Id, -RState, -Action) is nondet.
+%
+%   The r-actions of Kind whose precondition is one whole r-state: a Name(State, Value)
+%   goal for every feature of Kind and nothing else, as cloning and all_r_actions/3 write
+%   them. RState is that r-state as rstate/4 gives it, Action the generalized action. An
+%   r-action with any other body (a test, a postcondition, several r-states) has no answer.
+
+r_action_rstate(M, K, Id, RState, A) :-
+    kind_info(M, K, info(Fs, _)),
+    clause(M:r_action(Id, K, S, A), Body),
+    conj_list(Body, Goals),
+    pre_goals(Goals, M, S, Fs, Pre0, []),
+    sort(Pre0, RState),
+    exact_pre(RState, Fs).
 
 %!  consistency(+Domain, +Kind, +States, -Violations) is det.
 %

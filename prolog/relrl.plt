@@ -192,6 +192,15 @@ test(postconditions, [setup(reset)]) :-
     findall(F-V, r_action_post(relrl_plt, move, 2, F, V), Post),
     assertion(Post == [progress-closer]).
 
+test(rstate_of_clauses, [setup(reset)]) :-
+    induce(relrl_plt, clone, p(1, 3), step(right), new(Id, _)),
+    findall(I-R-A, r_action_rstate(relrl_plt, clone, I, R, A), Rows),
+    % 50 tests more than its r-state (a \== goal, a member/2 choice): no answer
+    assertion(Rows == [9-[side(here)]-wait, Id-[side(left)]-step(right)]),
+    % kind line has side and parity: 1 names only side, 2 and 5 test more
+    findall(I, r_action_rstate(relrl_plt, line, I, _, _), Line),
+    assertion(Line == [3]).
+
 test(impossible_action, [setup(reset), error(domain_error(relrl_possible_action(relrl_plt:move), jump))]) :-
     induce(relrl_plt, move, p(1, 3), jump, _).
 

@@ -58,8 +58,8 @@ class FlightRawEnv(gymnasium.Env):
             mission_of(config),
             kinds_of(config),
             turbulence=env.turbulence,
-            aircraft=env.aircraft,
             rewards=rewards(config),
+            sim=env.sim(),
         )
         self.observation_space = spaces.Box(-np.inf, np.inf, (len(FEATURE_NAMES),), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)

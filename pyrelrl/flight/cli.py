@@ -18,7 +18,7 @@ from pyrelrl.experiments.sweep import BACKENDS
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
-from pyrelrl.flight.sim import MAX_TURBULENCE
+from pyrelrl.flight.sim import AILERON_GAIN, AIRCRAFT, ELEVATOR_GAIN, MAX_TURBULENCE
 from pyrelrl.flight.terms import RULE_SETS
 
 if TYPE_CHECKING:
@@ -42,6 +42,15 @@ def _mission(ref: str | None, default: str) -> Mission:
     if ref.endswith(".toml") or Path(ref).exists():
         return load_mission(ref)
     return builtin_mission(ref)
+
+
+def _trained_mission(ref: str | None, policy: Policy, config: RunConfig) -> Mission:
+    """``--mission``, else the mission the policy was trained on (Table 1's mission)."""
+    if ref is not None:
+        return _mission(ref, "eight_goals")
+    from pyrelrl.flight.sections import mission_of
+
+    return mission_of(config, policy.folder)
 
 
 def _int_in(low: int, high: int | None = None) -> Callable[[str], int]:
@@ -156,7 +165,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     from pyrelrl.flight.evaluation import evaluate
 
     policy, config = _policy(args.policy)
-    mission = _mission(args.mission, "eight_goals")
+    mission = _trained_mission(args.mission, policy, config)
     with policy:
         result = evaluate(
             policy,
@@ -184,7 +193,10 @@ def cmd_tables(args: argparse.Namespace) -> int:
     from pyrelrl.flight.tables import format_tables, tables
 
     policy, config = _policy(args.policy)
-    missions = (_mission(args.mission, "eight_goals"), _mission(args.new_mission, "four_goals"))
+    missions = (
+        _trained_mission(args.mission, policy, config),
+        _mission(args.new_mission, "four_goals"),
+    )
     with policy:
         result = tables(
             policy,
@@ -210,7 +222,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     from pyrelrl.flight.plots import plot_flights
 
     policy, config = _policy(args.policy)
-    mission = _mission(args.mission, "eight_goals")
+    mission = _trained_mission(args.mission, policy, config)
     with policy:
         info = plot_flights(
             policy,
@@ -257,14 +269,62 @@ def cmd_teach(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_ceiling(args: argparse.Namespace) -> int:
+    """The best table policy over a rule set's r-states (cross-entropy search)."""
+    from pyrelrl.flight.ceiling import CeilingSettings, search
+
+    settings = CeilingSettings(
+        rules=args.rules,
+        mission=args.mission or "eight_goals",
+        turbulence=args.turbulence,
+        aircraft=args.aircraft,
+        control_hz=args.control_hz,
+        aileron_gain=args.aileron_gain,
+        elevator_gain=args.elevator_gain,
+        helper=args.helper or "",
+        helped=args.helped or "",
+        population=args.population,
+        elite=args.elite,
+        generations=args.generations,
+        flights=args.flights,
+        seed=args.seed,
+        final_flights=args.final_flights,
+        start_from=str(args.start_from) if args.start_from else None,
+        within=str(args.within) if args.within else None,
+    )
+    result = search(
+        settings,
+        args.out,
+        workers=args.workers,
+        backend=args.backend,
+        address=args.address,
+        progress=not args.quiet,
+    )
+    last = result["history"][-1]
+    print(
+        f"{result['flights']} flights in {result['seconds']} s; last generation: best score "
+        f"{last['best_score']}; the result on {settings.final_flights} fresh flights: "
+        f"{100 * result['final']['w100']:.1f}% within 100 ft; "
+        + (
+            f"{args.out}/ceiling.json (one axis or a policy's r-actions: no policy folder)"
+            if settings.helper or settings.within
+            else f"policy folder {args.out} (score it: pyrelrl flight tables --policy {args.out})"
+        )
+    )
+    return 0
+
+
+TRAINED = "the mission the policy was trained on"
+
+
 def register(subparsers: Any) -> None:
     """Add ``flight`` and its sub-commands to the ``pyrelrl`` command."""
     p = subparsers.add_parser("flight", help="learning to fly a JSBSim aircraft (chapter 1-5)")
     sub = p.add_subparsers(dest="flight_command", required=True, metavar="COMMAND")
 
-    def flying(sp: argparse.ArgumentParser, default: str = "eight_goals") -> None:
+    def flying(sp: argparse.ArgumentParser, default: str = "the shipped eight_goals") -> None:
         sp.add_argument(
-            "--mission", metavar="FILE", help=f"mission TOML (default: the shipped {default})"
+            "--mission", metavar="FILE", help=f"mission TOML or shipped stem (default: {default})"
         )
         sp.add_argument("--seed", type=int, default=0)
         sp.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -294,7 +354,7 @@ def register(subparsers: Any) -> None:
     t.set_defaults(func=cmd_train)
 
     e = sub.add_parser("eval", help="fly a policy N times and write JSON")
-    flying(e)
+    flying(e, TRAINED)
     e.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     e.add_argument("--turbulence", type=_turbulence, default=10)
     e.add_argument("--trials", type=_positive, default=100)
@@ -304,7 +364,7 @@ def register(subparsers: Any) -> None:
     e.set_defaults(func=cmd_eval)
 
     tb = sub.add_parser("tables", help="the chapter's Tables 1 and 2 beside ours")
-    flying(tb)
+    flying(tb, TRAINED)
     tb.add_argument("--new-mission", metavar="FILE", help="Table 2 mission (default four_goals)")
     tb.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     tb.add_argument("--trials", type=_positive, default=100)
@@ -315,7 +375,7 @@ def register(subparsers: Any) -> None:
     tb.set_defaults(func=cmd_tables)
 
     pl = sub.add_parser("plot", help="expert trace vs learned policy (Figures 3 and 6)")
-    flying(pl)
+    flying(pl, TRAINED)
     pl.add_argument("--policy", metavar="DIR", help=POLICY_HELP)
     pl.add_argument("--turbulence", type=_turbulence, default=10)
     pl.add_argument("--pilot", default="pid", choices=PILOT_NAMES)
@@ -326,6 +386,39 @@ def register(subparsers: Any) -> None:
     c.add_argument("runs", nargs="+", metavar="DIR", help="folders written by `flight train`")
     c.add_argument("--out", required=True, metavar="PREFIX", help="writes PREFIX.json/.md/.png")
     c.set_defaults(func=cmd_compare)
+
+    ce = sub.add_parser(
+        "ceiling",
+        help="the best table policy over a rule set's r-states (cross-entropy search)",
+        description="Searches tables r-state -> stick label for both controllers directly "
+        "(no learner) and writes the best as a policy folder with ceiling.json.",
+    )
+    flying(ce)
+    ce.add_argument("--rules", default="chapter", choices=sorted(RULE_SETS))
+    ce.add_argument("--turbulence", type=_turbulence, default=10)
+    ce.add_argument("--aircraft", default="t6texan2", choices=sorted(AIRCRAFT))
+    ce.add_argument("--control-hz", type=_positive, default=10, help="decisions per second")
+    ce.add_argument("--aileron-gain", type=float, default=AILERON_GAIN, help="aileron per stick X")
+    ce.add_argument(
+        "--elevator-gain", type=float, default=ELEVATOR_GAIN, help="elevator per stick Y"
+    )
+    ce.add_argument("--helper", choices=PILOT_NAMES, help="scripted pilot of one axis")
+    ce.add_argument("--helped", metavar="KIND", help="the kind whose axis --helper flies")
+    ce.add_argument("--population", type=_positive, default=48, help="tables per generation")
+    ce.add_argument("--elite", type=_positive, default=6, help="best tables kept")
+    ce.add_argument("--generations", type=_positive, default=30)
+    ce.add_argument("--flights", type=_positive, default=2, help="flights per table")
+    ce.add_argument("--final-flights", type=_positive, default=20, help="check of the result")
+    ce.add_argument(
+        "--within", type=Path, metavar="DIR", help="search only this policy's r-actions"
+    )
+    ce.add_argument(
+        "--start-from", type=Path, metavar="DIR", help="policy folder whose table starts the search"
+    )
+    ce.add_argument("--out", required=True, metavar="DIR", help="policy folder to write")
+    ce.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
+    _backend_options(ce)
+    ce.set_defaults(func=cmd_ceiling)
 
     te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
     flying(te)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from pyrelrl.flight.env import Rewards
 from pyrelrl.flight.mission import Mission
@@ -18,6 +19,9 @@ from pyrelrl.flight.traces import Trace, read_trace, record_flight, write_trace
 from pyrelrl.learn import Frame, Transition
 from pyrelrl.learn.seeding import Demonstrations
 from pyrelrl.progress import Progress
+
+if TYPE_CHECKING:
+    from pyrelrl.flight.sections import Environment
 
 TRACES = "traces"
 
@@ -63,7 +67,7 @@ def record_traces(
     *,
     turbulence: int,
     seed: int,
-    aircraft: str,
+    environment: Environment,
     out: Path,
     progress: bool = False,
 ) -> list[tuple[str, Trace]]:
@@ -72,7 +76,7 @@ def record_traces(
     found = []
     bar = Progress(len(pilots), "recording expert traces", enabled=progress)
     for i, pilot in enumerate(pilots):
-        trace = record_flight(mission, pilot, turbulence, seed + i, aircraft)
+        trace = record_flight(mission, pilot, turbulence, seed + i, sim=environment.sim())
         name = f"{TRACES}/{i:02d}_{pilot}.jsonl"
         write_trace(out / name, trace)
         found.append((name, trace))

@@ -100,6 +100,7 @@ class FlightEnv:
         control_hz: int = 10,
         rewards: Rewards | None = None,
         max_steps: int | None = None,
+        sim: FlightSim | None = None,
     ) -> None:
         if len(kinds) != 2 or AXIS.get(kinds[0]) != "x" or AXIS.get(kinds[1]) != "y":
             raise ConfigError(f"kinds must be (aileron kind, elevation kind), not {kinds}")
@@ -107,8 +108,8 @@ class FlightEnv:
         self.kinds = tuple(kinds)
         self.turbulence = turbulence
         self.rewards = rewards or Rewards()
-        self.sim = FlightSim(aircraft, control_hz)
-        self.max_steps = max_steps or default_max_steps(mission, control_hz)
+        self.sim = sim or FlightSim(aircraft, control_hz)
+        self.max_steps = max_steps or default_max_steps(mission, self.sim.control_hz)
         self.builder = StateBuilder(uses_path_error(self.kinds))
         self.nav = Navigator(mission)
         self.features: dict[str, float] = {}

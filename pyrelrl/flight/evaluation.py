@@ -57,7 +57,7 @@ def fly_policy(
 ) -> tuple[FlightResult, int]:
     """One greedy flight; returns the result and the number of steps without an r-action."""
     pilot = PolicyPilot(policy, kinds_of(config), seed)
-    sim = sim or FlightSim(environment(config).aircraft)
+    sim = sim or environment(config).sim()
     result = fly_mission(sim, mission, pilot, turbulence, seed)
     return result, pilot.no_action
 
@@ -83,7 +83,7 @@ def fly_trials(job: dict[str, Any]) -> list[dict[str, Any]]:
     policy, config = open_policy(job["policy"])
     with policy:
         mission = parse_mission(job["mission"], job.get("mission_file") or "<mission>")
-        sim = FlightSim(environment(config).aircraft)
+        sim = environment(config).sim()
         turbulence, seed = job["turbulence"], job["seed"]
         return [
             _outcome(*fly_policy(policy, config, mission, turbulence, trial_seed(seed, i), sim))
@@ -141,7 +141,7 @@ def _serial_outcomes(
     progress: bool,
 ) -> list[dict[str, Any]]:
     n = len(mission.waypoints)
-    sim = FlightSim(environment(config).aircraft)
+    sim = environment(config).sim()
     bar = Progress(trials, f"eval {mission.name} T{turbulence}", enabled=progress)
     outcomes: list[dict[str, Any]] = []
     passed = 0

@@ -24,10 +24,13 @@ from pyrelrl.errors import ConfigError
 from pyrelrl.flight.env import Rewards
 from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
 from pyrelrl.flight.pilots import PILOT_NAMES
-from pyrelrl.flight.sim import AIRCRAFT, MAX_TURBULENCE
+from pyrelrl.flight.sim import AILERON_GAIN, AIRCRAFT, ELEVATOR_GAIN, MAX_TURBULENCE, FlightSim
 from pyrelrl.flight.terms import RULE_SETS, rule_set
 from pyrelrl.learn.config import RunConfig
 from pyrelrl.learn.schema import Locator, Source
+
+CONTROL_RATES = (1, 2, 3, 4, 5, 6, 8, 10, 12, 15, 20, 24, 30, 40, 60, 120)
+"""Decision rates a section may name: the divisors of JSBSim's 120 Hz."""
 
 MISSION_COPY = "mission.toml"
 """A run's mission file, copied into its folder so that the policy can be evaluated there."""
@@ -41,6 +44,25 @@ class Environment:
     mission: str = "eight_goals"
     turbulence: int = field(default=10, metadata={"min": 0, "max": MAX_TURBULENCE})
     aircraft: str = field(default="t6texan2", metadata={"choices": tuple(AIRCRAFT)})
+    control_hz: int = field(default=10, metadata={"choices": CONTROL_RATES, "omit_default": True})
+    """Decisions per second (a divisor of JSBSim's 120 Hz)."""
+    aileron_gain: float = field(
+        default=AILERON_GAIN, metadata={"min": 0.1, "max": 6.0, "omit_default": True}
+    )
+    """Aileron command per unit of stick X (pyrelrl/flight/sim.py)."""
+    elevator_gain: float = field(
+        default=ELEVATOR_GAIN, metadata={"min": 0.05, "max": 2.0, "omit_default": True}
+    )
+    """Elevator command per unit of stick Y away from trim (pyrelrl/flight/sim.py)."""
+
+    def sim(self) -> FlightSim:
+        """A simulator with this section's aircraft, control rate and stick scaling."""
+        return FlightSim(
+            self.aircraft,
+            self.control_hz,
+            aileron_gain=self.aileron_gain,
+            elevator_gain=self.elevator_gain,
+        )
 
 
 @dataclass(frozen=True)

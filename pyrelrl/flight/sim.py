@@ -137,10 +137,16 @@ def _quiet_stdout() -> Iterator[None]:
         os.close(saved)
 
 
-def stick_to_surfaces(x: float, y: float, trim: float) -> tuple[float, float]:
+def stick_to_surfaces(
+    x: float,
+    y: float,
+    trim: float,
+    aileron_gain: float = AILERON_GAIN,
+    elevator_gain: float = ELEVATOR_GAIN,
+) -> tuple[float, float]:
     """(aileron, elevator) commands in [-1, 1] for stick (X, Y); see the module docstring."""
-    aileron = min(1.0, max(-1.0, AILERON_GAIN * x))
-    elevator = min(1.0, max(-1.0, trim + ELEVATOR_GAIN * (y - Y_NEUTRAL)))
+    aileron = min(1.0, max(-1.0, aileron_gain * x))
+    elevator = min(1.0, max(-1.0, trim + elevator_gain * (y - Y_NEUTRAL)))
     return aileron, elevator
 
 
@@ -159,6 +165,8 @@ class FlightSim:
         seed: int = 0,
         sim_hz: int = 120,
         floor_ft: float = 200.0,
+        aileron_gain: float = AILERON_GAIN,
+        elevator_gain: float = ELEVATOR_GAIN,
     ) -> None:
         if aircraft not in AIRCRAFT:
             raise ConfigError(f"unknown aircraft '{aircraft}' (known: {', '.join(AIRCRAFT)})")
@@ -168,6 +176,8 @@ class FlightSim:
         self.control_hz = control_hz
         self.sim_hz = sim_hz
         self.floor_ft = floor_ft
+        self.aileron_gain = aileron_gain
+        self.elevator_gain = elevator_gain
         self.seed = seed
         self.setup = AIRCRAFT[aircraft]
         self._substeps = sim_hz // control_hz
@@ -308,7 +318,9 @@ class FlightSim:
         fdm = self._fdm
         x = float(stick_x) if math.isfinite(stick_x) else 0.0
         y = float(stick_y) if math.isfinite(stick_y) else Y_NEUTRAL
-        aileron, elevator = stick_to_surfaces(x, y, self.trim_elevator)
+        aileron, elevator = stick_to_surfaces(
+            x, y, self.trim_elevator, self.aileron_gain, self.elevator_gain
+        )
         self._aileron.set_double_value(aileron)
         self._elevator.set_double_value(elevator)
         self._draw_gusts()

@@ -77,8 +77,8 @@ class FlightSpec(DomainSpec):
             mission_of(config),
             kinds_of(config),
             turbulence=env.turbulence,
-            aircraft=env.aircraft,
             rewards=rewards(config),
+            sim=env.sim(),
         )
 
     def demonstrations(self, config: RunConfig, out: Path, *, progress: bool) -> Demonstrations:
@@ -88,7 +88,7 @@ class FlightSpec(DomainSpec):
             ex.pilots,
             turbulence=ex.turbulence,
             seed=ex.seed,
-            aircraft=environment(config).aircraft,
+            environment=environment(config),
             out=out,
             progress=progress,
         )

@@ -332,8 +332,13 @@ def record_flight(
     aircraft: str = "t6texan2",
     control_hz: int = 10,
     max_steps: int | None = None,
+    sim: FlightSim | None = None,
 ) -> Trace:
-    """Fly ``mission`` with ``pilot`` (a name from :func:`make_pilot` or a controller)."""
+    """Fly ``mission`` with ``pilot`` (a name from :func:`make_pilot` or a controller);
+    ``sim`` (e.g. a configuration's, with its stick scaling) replaces ``aircraft`` and
+    ``control_hz``."""
+    if sim is not None:
+        aircraft, control_hz = sim.aircraft, sim.control_hz
     m = builtin_mission(mission) if isinstance(mission, str) else mission
     controller = make_pilot(pilot, seed, control_hz) if isinstance(pilot, str) else pilot
     pilot_name = pilot if isinstance(pilot, str) else str(getattr(pilot, "name", "custom"))
@@ -347,7 +352,7 @@ def record_flight(
             Frame(step, reading.as_dict(), dict(features), float(stick[0]), float(stick[1]))
         )
 
-    sim = FlightSim(aircraft, control_hz, seed)
+    sim = sim or FlightSim(aircraft, control_hz, seed)
     result: FlightResult = fly_mission(sim, m, controller, turbulence, seed, max_steps, keep)
     trace.steps = result.steps
     trace.crashed = result.crashed

@@ -184,9 +184,15 @@ def build(cls: type[T], table: Mapping[str, Any], src: Source, key: tuple[str, .
 
 def to_table(section: Any) -> dict[str, Any]:
     """A section (or a plain mapping) as TOML-ready data: tuples become lists, ``None`` is
-    left out (TOML has no null; the field's default gives it back)."""
+    left out (TOML has no null; the field's default gives it back), and so is a field marked
+    ``omit_default`` at its default (a setting added later: older digests still hold)."""
     if dataclasses.is_dataclass(section) and not isinstance(section, type):
-        items = [(f.name, getattr(section, f.name)) for f in dataclasses.fields(section) if f.init]
+        items = [
+            (f.name, getattr(section, f.name))
+            for f in dataclasses.fields(section)
+            if f.init
+            and not (f.metadata.get("omit_default") and getattr(section, f.name) == f.default)
+        ]
     else:
         items = list(section.items())
     out: dict[str, Any] = {}

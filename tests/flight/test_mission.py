@@ -39,12 +39,12 @@ def test_good_mission_loads(tmp_path: Path) -> None:
     assert math.isclose(m.length_ft(), math.hypot(8000, 200))
 
 
-@pytest.mark.parametrize("name", ["eight_goals", "four_goals"])
+@pytest.mark.parametrize("name", ["eight_goals", "eight_goals_left", "four_goals"])
 def test_shipped_missions(name: str) -> None:
     m = builtin_mission(name)
     assert isinstance(m, Mission)
     assert m.window_ft == 100
-    assert len(m.waypoints) == {"eight_goals": 8, "four_goals": 4}[name]
+    assert len(m.waypoints) == {"eight_goals": 8, "eight_goals_left": 8, "four_goals": 4}[name]
     alts = [m.start.altitude_ft] + [w.altitude_ft for w in m.waypoints]
     assert any(b > a for a, b in itertools.pairwise(alts)) and any(
         b < a for a, b in itertools.pairwise(alts)
@@ -61,6 +61,28 @@ def test_eight_goals_turns_both_ways_with_long_legs(eight_goals: Mission) -> Non
     for (a, b), turn in zip(itertools.pairwise(pts[1:]), turns, strict=True):
         if abs(turn) > 40:
             assert math.dist(a, b) >= 9000
+
+
+def _turns(m: Mission) -> list[float]:
+    pts = [(0.0, 0.0)] + [(w.north_ft, w.east_ft) for w in m.waypoints]
+    bearings = [
+        math.degrees(math.atan2(b[1] - a[1], b[0] - a[0])) for a, b in itertools.pairwise(pts)
+    ]
+    return [(b - a + 180) % 360 - 180 for a, b in itertools.pairwise(bearings)]
+
+
+def test_the_chapter_s_training_mission_turns_only_left_and_table_2_opens_right() -> None:
+    # footnote 4: the training mission involved only left turns; Table 2 starts with a right
+    left = builtin_mission("eight_goals_left")
+    assert all(t < -20 for t in _turns(left))
+    m = left
+    pts = [(w.north_ft, w.east_ft) for w in m.waypoints]
+    for (a, b), turn in zip(itertools.pairwise(pts), _turns(m), strict=True):
+        if abs(turn) > 40:
+            assert math.dist(a, b) >= 10000
+    four = builtin_mission("four_goals")
+    first = math.degrees(math.atan2(four.waypoints[0].east_ft, four.waypoints[0].north_ft))
+    assert first - four.start.heading_deg > 20  # heading 0, first goal to the right
 
 
 def test_unknown_shipped_mission() -> None:

@@ -42,7 +42,7 @@ def config_text(*edits: tuple[str, str]) -> str:
     """exp3 (chapter rules, BC only) cut down: one pid trace, the short leg, 4 flights; then
     each (old, new) of ``edits`` replaced once."""
     base = (EXPERIMENTS / "exp3.toml").read_text(encoding="utf-8")
-    base = base.replace('mission = "eight_goals"', 'mission = "short_leg.toml"')
+    base = re.sub(r'(?m)^mission = "[a-z_]+"', 'mission = "short_leg.toml"', base)
     base = re.sub(r"(?m)^episodes = \d+", "episodes = 4", base)
     base = re.sub(r"(?m)^checkpoint_every = \d+", "checkpoint_every = 2", base)
     base = re.sub(r"(?m)^block = \d+", "block = 2", base)
