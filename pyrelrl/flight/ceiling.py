@@ -43,7 +43,6 @@ from pyrelrl.flight.tablepolicy import (
     RStateSpace,
     TableFlyer,
     labels_of,
-    policy_labels,
     policy_tables,
     table_qtables,
 )
@@ -207,7 +206,8 @@ def _initial(
         p = probs[k]
         rows = np.flatnonzero(p.sum(axis=1) > 0)
         chosen = np.asarray(labels, dtype=int)[rows]
-        ok = p[rows, chosen] > 0
+        ok = chosen != KEEP
+        ok[ok] = p[rows[ok], chosen[ok]] > 0
         p[rows[ok]] *= 0.5
         p[rows[ok], chosen[ok]] += 0.5
     return probs
@@ -255,8 +255,8 @@ def search(
     fields = asdict(settings)
     base = {k: fields[k] for k in SETUP_KEYS} | {"mission": mission_data(mission)}
     # Read before this process's flyer opens the flight module (one Domain at a time).
-    start = policy_tables(settings.start_from, kinds) if settings.start_from else None
-    allowed = policy_labels(settings.within, kinds) if settings.within else None
+    start = policy_tables(settings.start_from, kinds)[0] if settings.start_from else None
+    allowed = policy_tables(settings.within, kinds)[1] if settings.within else None
     local = _flyer(base)
     sizes = {k: len(local.spaces[k]) for k in kinds}
     probs = _initial(sizes, start, allowed)

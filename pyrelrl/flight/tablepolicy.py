@@ -217,44 +217,29 @@ def table_qtables(
     return out
 
 
-def policy_tables(folder: str | Path, kinds: Sequence[str]) -> dict[str, list[int]]:
-    """A learned policy folder's greedy choice in every r-state of ``kinds`` as a table
-    (labels; ``nil`` where none of its r-actions applies), e.g. to start a search there."""
+def policy_tables(
+    folder: str | Path, kinds: Sequence[str]
+) -> tuple[dict[str, list[int]], dict[str, np.ndarray]]:
+    """A learned policy folder over ``kinds`` as tables: its greedy label in every r-state
+    (:data:`KEEP` where none of its r-actions applies), and which labels its r-actions offer
+    there (a boolean array r-states x 5 per kind), e.g. to start or bound a search."""
     from pyrelrl.learn import Policy
 
+    tables: dict[str, list[int]] = {}
+    masks: dict[str, np.ndarray] = {}
     with Policy.load(folder) as policy:
-        out: dict[str, list[int]] = {}
-        for kind in kinds:
-            space = RStateSpace.read(policy.domain, kind)
-            ids = rstate_ids(policy.domain, kind)
-            labels = labels_of(kind)
-            row = []
-            for rstate in space.rstates():
-                by_label = ids.get(rstate, {})
-                if not by_label:
-                    row.append(labels.index("nil"))
-                    continue
-                label_of = {i: lab for lab, i in by_label.items()}
-                best = policy.choose(kind, rstate, sorted(label_of))
-                row.append(labels.index(label_of[best]))
-            out[kind] = row
-        return out
-
-
-def policy_labels(folder: str | Path, kinds: Sequence[str]) -> dict[str, np.ndarray]:
-    """Which labels a policy folder's r-actions offer in every r-state of ``kinds``
-    (a boolean array r-states x 5 per kind)."""
-    from pyrelrl.learn import Policy
-
-    with Policy.load(folder) as policy:
-        out: dict[str, np.ndarray] = {}
         for kind in kinds:
             space = RStateSpace.read(policy.domain, kind)
             ids = rstate_ids(policy.domain, kind)
             labels = labels_of(kind)
             mask = np.zeros((len(space), len(labels)), dtype=bool)
+            row = []
             for i, rstate in enumerate(space.rstates()):
-                for label in ids.get(rstate, {}):
+                label_of = {rid: label for label, rid in ids.get(rstate, {}).items()}
+                for label in label_of.values():
                     mask[i, labels.index(label)] = True
-            out[kind] = mask
-        return out
+                best = policy.choose(kind, rstate, sorted(label_of)) if label_of else None
+                row.append(KEEP if best is None else labels.index(label_of[best]))
+            tables[kind] = row
+            masks[kind] = mask
+    return tables, masks

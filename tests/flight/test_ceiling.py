@@ -27,7 +27,6 @@ from pyrelrl.flight.tablepolicy import (
     RStateSpace,
     TableFlyer,
     labels_of,
-    policy_labels,
     policy_tables,
     rstate_ids,
 )
@@ -125,7 +124,7 @@ def test_ceiling_command(tmp_path, capsys) -> None:
     assert cli.main([*argv, *small.split()]) == 0
     assert not (inside / "policy.json").exists()
     result = json.loads((inside / RESULT_FILE).read_text())
-    allowed = policy_labels(exp1, ("al", "el"))
+    allowed = policy_tables(exp1, ("al", "el"))[1]
     for kind in ("al", "el"):
         for row, ok in zip(result["table"][kind], allowed[kind], strict=True):
             if ok.any():
@@ -136,7 +135,7 @@ def test_ceiling_command(tmp_path, capsys) -> None:
 
 def test_policy_tables_give_a_learned_policy_s_greedy_choice() -> None:
     folder = registry.get("flight").folder() / "policies" / "exp1"
-    tables = policy_tables(folder, ("al", "el"))
+    tables, masks = policy_tables(folder, ("al", "el"))
     assert (len(tables["al"]), len(tables["el"])) == (225, 15)
     policy, _ = open_policy(folder)
     with policy:
@@ -145,9 +144,14 @@ def test_policy_tables_give_a_learned_policy_s_greedy_choice() -> None:
             decision = policy.act("el", state, np.random.default_rng(0))
             label = labels_of("el")[tables["el"][space.index(decision.rstate)]]
             assert label == str(decision.action.args[0])
+    for kind in ("al", "el"):
+        for choice, offered in zip(tables[kind], masks[kind], strict=True):
+            assert offered[choice] if choice != KEEP else not offered.any()
+    assert KEEP in tables["al"]  # exp1 has no r-action in some aileron r-states
 
 
 def test_a_start_table_gets_half_the_initial_mass() -> None:
+    assert np.allclose(_initial({"el": 1}, {"el": [KEEP]})["el"], 0.2)
     p = _initial({"el": 3}, {"el": [4, 0, 2]})["el"]
     assert np.allclose(p.sum(axis=1), 1.0)
     assert p[0, 4] == pytest.approx(0.6) and p[1, 0] == pytest.approx(0.6)
