@@ -6,507 +6,406 @@
 
 flight:q_default(al, -1.0).
 flight:q_default(el, -1.0).
-flight:q([distance_goal(close), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 329, 2.2637396821034055).
-flight:q([distance_goal(close), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 102, 6.668901199910658).
-flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 31, -2.0).
-flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 310, 8.626099524826168).
-flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 198, 6.804045987442328).
-flight:q([distance_goal(close), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 299, -0.9761729659954569).
-flight:q([distance_goal(close), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 328, -2.0).
-flight:q([distance_goal(close), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 61, 2.6848712101182577).
-flight:q([distance_goal(close), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 104, -1.1441804490382752).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 42, 0.02669689189460375).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 307, -0.7592256756726623).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 75, -2.0).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 308, -0.2518592525587453).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 30, -0.06764566237956503).
-flight:q([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 303, -0.3437582462452027).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 47, -9.91077839005019).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 48, -9.915775167428516).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 220, -9.935712012735681).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 221, -9.933505730304804).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 254, -9.953410622701671).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 222, -9.803366697718085).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 223, -9.947818381850055).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 256, -9.94519316658512).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 257, -9.942249701853985).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 259, -9.920883528151437).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 49, -9.940185008021245).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 50, -9.944937624194349).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 94, -9.870692360586823).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 111, -9.927950308304933).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 255, -9.934354018449385).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(dec)], 253, -9.913904272168107).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 251, -9.944986845299596).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 252, -9.939148748038217).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 296, -9.949664417886538).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(std)], 297, -9.938865538985679).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 44, -9.834677026362266).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 219, -9.95081701412995).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 43, -7.054099540499905).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 325, -8.532520763471995).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 45, -9.794997310092619).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 46, -9.945675076314233).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 78, -9.7977072903201).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 110, -9.921309242171073).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 218, -9.320085123910719).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 224, -9.013121748234008).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 298, -9.936377522703006).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 258, -9.776054432953014).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 314, -9.541373817788942).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 77, -9.884427018827704).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 76, -9.945610405895838).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 311, -9.943493692645685).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 312, -9.944679292196554).
-flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(std)], 93, -9.924442830913714).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(dec)], 360, -9.59734122699437).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(inc)], 345, -9.429149745720448).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(std)], 344, -9.528163654882393).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 278, -9.807514528297348).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 279, -9.810539317219824).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 280, -9.805225086464874).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 281, -9.8100826657992).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 284, -9.815596081892648).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 15, -9.852661875567348).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 68, -9.852651542048092).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 83, -9.846463853621582).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 275, -9.84573306732589).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 276, -9.848148221013334).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 17, -9.857677340903868).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 18, -9.852594751736712).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 106, -9.851448063927984).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 277, -9.85859503238432).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 285, -9.849727915030188).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 353, -9.534709081004742).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 12, -9.268415711854507).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 11, -9.431001313410833).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 272, -9.44220574751915).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 274, -9.4382486302347).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 331, -9.436523148216061).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 65, -9.223367964502023).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 66, -8.739988367573448).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 105, -9.217772630212234).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 282, -9.873111456211397).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 332, -9.8651419910526).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 13, -9.87616937976159).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 14, -9.874830167722203).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 67, -9.881733984094591).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 283, -9.89009909467051).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 294, -9.890338661270823).
-flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 333, -9.886887789758628).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 130, -9.9501316754557).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(inc)], 137, -9.949846636824962).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 131, -9.924396668433593).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 138, -9.91894955770934).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(inc)], 133, -9.927186716996928).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(std)], 134, -9.930534308741018).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 112, -9.954659348629502).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 116, -9.949488482967055).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 123, -9.95339194219793).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 177, -9.955695979897373).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 205, -9.953890682094398).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 113, -9.95693435042645).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 114, -9.926018305944593).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 115, -9.956666597339607).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 119, -9.957132831575102).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 1, -9.958462379319089).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 80, -9.95825706587731).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 81, -9.957557548502294).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 206, -9.958210420822528).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 271, -9.951023696748907).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 117, -9.95833173001542).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 124, -9.956995956080277).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 128, -9.957429918182408).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 129, -9.95248397400266).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 245, -9.957602646577849).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 125, -9.959692948801317).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 268, -9.959941144085187).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 269, -9.940378481777811).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 270, -9.960880262216813).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 55, -9.965755547550277).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 99, -9.965005910910207).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 100, -9.965543127414875).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 118, -9.965663239846027).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 122, -9.954404723039902).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 203, -9.954752043546096).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 204, -9.943082651466304).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 120, -9.956561532403988).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 126, -9.957340031317356).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 127, -9.953822092519124).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 132, -9.957606665118155).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 142, -9.95750691444853).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 24, -9.955921884154645).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 86, -9.96076043297849).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 87, -9.958663528171288).
-flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 121, -9.952614456719989).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 230, -9.927470541872859).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 231, -9.929759754221926).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 232, -9.927397652187494).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 234, -9.927323583946727).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 260, -9.931066905225586).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 53, -9.929850873697129).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 96, -9.92970242844292).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 225, -9.93029811963202).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 226, -9.9250233188783).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 261, -9.927740619101654).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 51, -9.929478782642311).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 52, -9.928066706353176).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 95, -9.930954196155431).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 233, -9.932264353892375).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 262, -9.933002325506942).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(dec)], 352, -9.805600227975372).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(inc)], 358, -9.869692514758249).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(std)], 351, -9.83802626997771).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 239, -9.820098779810285).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 238, -9.860227266438331).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 241, -9.889042601668892).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 246, -9.861372853495698).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 335, -9.878541753694977).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 229, -9.901802291313587).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 240, -9.906656462185053).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 264, -9.905917309783534).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 265, -9.905810613827592).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 266, -9.905457910938246).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 227, -9.895957686171153).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 235, -9.895343297164338).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 236, -9.89853756547937).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 237, -9.899042801442144).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 263, -9.898880357340609).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 54, -9.905709965993312).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 97, -9.902302324307279).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 98, -9.902869521930599).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 228, -9.906824685485017).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 267, -9.900299402564166).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 244, -9.714517393355047).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 242, -9.770680039090609).
-flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 243, -9.800923291190431).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 135, -9.894918498511524).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 140, -9.889354920215082).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 136, -9.8826910648434).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 22, -9.873256149323945).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 84, -9.894039683222573).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 107, -9.90389102117948).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 150, -9.872867180600377).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 295, -9.908495670354172).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 39, -9.908600098972883).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 91, -9.905461948429359).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 92, -9.9066904315827).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 149, -9.907954802486456).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 171, -9.909106252736736).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 19, -9.907010636653647).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 20, -9.910909691102994).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 21, -9.909169728877576).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 168, -9.907993964345067).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 305, -9.911103844675107).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 143, -9.9035551909354).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 147, -9.911275898135127).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 151, -9.845264240896912).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 173, -9.90888394041387).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 176, -9.832538331572483).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 148, -9.889023117996516).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 202, -9.857784673528291).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 139, -9.93163535497435).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 144, -9.924290515756434).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 145, -9.856271561079312).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 141, -9.891188781179931).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 175, -9.846356293426295).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 108, -9.907916267810368).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 146, -9.873116220868882).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 169, -9.904905119792504).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 172, -9.884779801461365).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 174, -9.879204058923785).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 33, -9.917894502177061).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 36, -9.91243433380345).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 38, -9.911873625496373).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 199, -9.912791368771137).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 200, -9.91327504774005).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 23, -9.919476768012446).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 40, -9.915566114685614).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 85, -9.918835825570316).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 170, -9.926146199511159).
-flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 201, -9.901650102259659).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 372, 7.40906676463778).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 371, 6.9155349063476725).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 343, 8.78246542336396).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 362, 8.6148057159894).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 354, -3.4721343585505107).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 350, 8.583533384104129).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 359, 7.23559865679387).
-flight:q([distance_goal(near), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 367, 2.397001869967696).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 363, 4.761872012415402).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 167, -6.94415274913667).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 347, 1.3741314727387777).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 249, 1.1996373308699055).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 349, 1.1028984575789447).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 250, 1.4112842468822067).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 356, 1.3924613571501703).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 357, 2.8386111081177527).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 355, 1.817340381878109).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 165, 0.7835817737494958).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 166, -6.130318800177301).
-flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 348, -0.9867221057933341).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 368, -9.454893591812521).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 369, -9.959592891955245).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 370, -3.402153788548237).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 188, -7.2633853911350545).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 189, -7.502969706736095).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 190, -6.801302748839874).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 209, -7.538367857381946).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 286, -7.607122257650746).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 180, -7.0064814841016565).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 181, -7.155320682210633).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 287, -6.978657400251911).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 288, -7.543627373637807).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 5, -7.165547221359937).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 26, -7.321330460394606).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 82, -7.401451759906283).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 191, -7.172009376031108).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 315, -7.097661390971222).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 178, -8.191965246074359).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 210, -5.288056822358478).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 316, -7.715625553683898).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 207, -6.844605730623361).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 317, -6.715870446249094).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 57, -7.799226042687779).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 63, -7.135765055905179).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 101, -7.959213069854615).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 179, -5.15572680065473).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 186, -7.353539430448573).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 187, -6.045321490295301).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 182, -7.8502337791130445).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 183, -6.920156683201154).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 184, -6.996285925854225).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 208, -7.185453330642564).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 212, -6.985558115047376).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 70, -6.9554467093716745).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 88, -6.786397607894363).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 185, -6.759831248744644).
-flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 289, -7.157121214368598).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 340, -2.2181880396530365).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 342, -1.6977190633282038).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 341, -0.8501536028415229).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 338, -1.322781835417918).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 319, -4.442719257497423).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 337, -4.694907323997928).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 60, -5.973620330425419).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 334, -1.8258166302277292).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 318, -8.134725599476631).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 58, -3.932968298719649).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 59, -1.6185904084840494).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 366, -1.2030033706487506).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 364, -4.067392074199731).
-flight:q([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 365, -2.909246280642452).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 154, -4.280116711725465).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 152, -4.218494958445517).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 153, -5.195177652806246).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 160, -4.970156145548958).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 161, -3.767885001304656).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 247, -5.295251751101981).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 162, -3.1584590801582193).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 156, -7.137247478993132).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 213, -5.922426547581525).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 214, -5.5190507483020665).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 159, -4.526873103927707).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 192, -5.086327172181036).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 302, -5.925846780258974).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 306, -6.479450431125449).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 157, -6.158006283426125).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 158, -4.5212989750193415).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 211, -4.333233867243254).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 155, -4.245241053127687).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 163, -5.221954747976721).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 164, -5.560844403112272).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 196, -4.194689846892715).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 248, -5.13054160202367).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 73, -5.673758048560902).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 74, -5.509073352755791).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 193, -5.609466308544823).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 194, -5.944374418648014).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 71, -6.212966266533518).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 72, -6.007025165822132).
-flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 195, -5.97287634658198).
-flight:best_r_action([distance_goal(close), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 329).
-flight:best_r_action([distance_goal(close), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 102).
-flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 310).
-flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 198).
-flight:best_r_action([distance_goal(close), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 299).
-flight:best_r_action([distance_goal(close), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 61).
-flight:best_r_action([distance_goal(close), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 104).
-flight:best_r_action([distance_goal(close), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 42).
-flight:best_r_action([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 308).
-flight:best_r_action([distance_goal(close), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 30).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 47).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 222).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 94).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(dec)], 253).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 252).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(std)], 297).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 44).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 219).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 43).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 45).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 224).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 314).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 77).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 311).
-flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(std)], 93).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(dec)], 360).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(inc)], 345).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(std)], 344).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 280).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 275).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 285).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 353).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 12).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 11).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 65).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 66).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 105).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 332).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 14).
-flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 333).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 130).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(inc)], 137).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 131).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 138).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(inc)], 133).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(std)], 134).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 116).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 114).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 271).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 129).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 269).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 99).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 204).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 127).
-flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 121).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 234).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 226).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 52).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(dec)], 352).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(inc)], 358).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(std)], 351).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 239).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 238).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 335).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 229).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 235).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 267).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 244).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 242).
-flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 243).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 135).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 140).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 136).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 150).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 91).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 19).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 176).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 148).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 202).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 145).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 141).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 175).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 146).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 38).
-flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 201).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 372).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 371).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 343).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 362).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 354).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 350).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 359).
-flight:best_r_action([distance_goal(near), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 367).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 363).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 167).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 347).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 249).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 349).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 250).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 356).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 357).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 355).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 165).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 166).
-flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 348).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 368).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 369).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 370).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 190).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 287).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 315).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 210).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 317).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 179).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 187).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 183).
-flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 185).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 340).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 342).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 341).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 338).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 319).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 337).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 334).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 318).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 59).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 366).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 364).
-flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 365).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 154).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 161).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 162).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 214).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 159).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 192).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 157).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 158).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 211).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 196).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 74).
-flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 195).
-flight:q([distance_goal(close), elevation_goal(down)], 69, 0.200198490646281).
-flight:q([distance_goal(close), elevation_goal(down)], 322, -1.0).
-flight:q([distance_goal(close), elevation_goal(far_up)], 330, 8.097383782742401).
-flight:q([distance_goal(close), elevation_goal(in_front)], 41, -1.0).
-flight:q([distance_goal(close), elevation_goal(up)], 32, 5.114533109264845).
-flight:q([distance_goal(close), elevation_goal(up)], 304, -0.08997609558458598).
-flight:q([distance_goal(far), elevation_goal(down)], 34, -9.67317315120857).
-flight:q([distance_goal(far), elevation_goal(down)], 35, -9.897983323697451).
-flight:q([distance_goal(far), elevation_goal(down)], 37, -9.508753455309563).
-flight:q([distance_goal(far), elevation_goal(down)], 90, -9.851581996619489).
-flight:q([distance_goal(far), elevation_goal(down)], 273, -9.987185455756507).
-flight:q([distance_goal(far), elevation_goal(far_down)], 361, -9.969047573741538).
-flight:q([distance_goal(far), elevation_goal(far_up)], 346, -9.998631058389789).
-flight:q([distance_goal(far), elevation_goal(in_front)], 2, -9.962898873321913).
-flight:q([distance_goal(far), elevation_goal(in_front)], 3, -9.23728646339437).
-flight:q([distance_goal(far), elevation_goal(in_front)], 4, -9.966007535910203).
-flight:q([distance_goal(far), elevation_goal(in_front)], 16, -9.06657401172849).
-flight:q([distance_goal(far), elevation_goal(in_front)], 89, -9.963507510004446).
-flight:q([distance_goal(far), elevation_goal(up)], 62, -9.999678613933375).
-flight:q([distance_goal(far), elevation_goal(up)], 103, -9.999680155578423).
-flight:q([distance_goal(far), elevation_goal(up)], 313, -9.999682724907421).
-flight:q([distance_goal(far), elevation_goal(up)], 324, -9.999676030454328).
-flight:q([distance_goal(far), elevation_goal(up)], 326, -9.99967181587578).
-flight:q([distance_goal(near), elevation_goal(down)], 320, -7.933330517258836).
-flight:q([distance_goal(near), elevation_goal(far_up)], 339, -9.934690800890783).
-flight:q([distance_goal(near), elevation_goal(in_front)], 6, -8.611336644543783).
-flight:q([distance_goal(near), elevation_goal(in_front)], 7, -8.769349845605866).
-flight:q([distance_goal(near), elevation_goal(in_front)], 25, -8.805104825887124).
-flight:q([distance_goal(near), elevation_goal(in_front)], 56, -8.891853260419825).
-flight:q([distance_goal(near), elevation_goal(in_front)], 301, -8.597993651602467).
-flight:q([distance_goal(near), elevation_goal(up)], 336, -5.98634052500024).
-flight:best_r_action([distance_goal(close), elevation_goal(down)], 69).
-flight:best_r_action([distance_goal(close), elevation_goal(far_up)], 330).
-flight:best_r_action([distance_goal(close), elevation_goal(in_front)], 41).
-flight:best_r_action([distance_goal(close), elevation_goal(up)], 32).
-flight:best_r_action([distance_goal(far), elevation_goal(down)], 37).
-flight:best_r_action([distance_goal(far), elevation_goal(far_down)], 361).
-flight:best_r_action([distance_goal(far), elevation_goal(far_up)], 346).
-flight:best_r_action([distance_goal(far), elevation_goal(in_front)], 16).
-flight:best_r_action([distance_goal(far), elevation_goal(up)], 326).
-flight:best_r_action([distance_goal(near), elevation_goal(down)], 320).
-flight:best_r_action([distance_goal(near), elevation_goal(far_up)], 339).
-flight:best_r_action([distance_goal(near), elevation_goal(in_front)], 301).
-flight:best_r_action([distance_goal(near), elevation_goal(up)], 336).
+flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 247, 0.1285103611847062).
+flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 165, 0.20189146836813895).
+flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 230, -0.11646791062180747).
+flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 166, 0.2016435105796701).
+flight:q([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 205, -0.11666875643046726).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 27, -9.92942340660895).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 28, -9.72948887684487).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 126, -9.387197006896848).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 127, -9.892396254343561).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 184, -9.669768035749948).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 128, -9.875188370597836).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 129, -9.929817099565184).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 186, -9.9613627373242).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 206, -9.929746953567673).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 207, -9.932074263088534).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 29, -9.946087553999446).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 30, -9.94635614167172).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 55, -9.947783165260631).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 185, -9.914713275251678).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 208, -9.947063928992778).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(dec)], 124, -9.827596393544699).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(dec)], 196, -9.925260371703052).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 122, -9.96933992786367).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 123, -9.89052087959326).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 216, -9.958258342447625).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(std)], 183, -9.86058220442287).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 6, -9.737308787786663).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 47, -9.859367349658108).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 180, -9.962423042648098).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 241, -9.911009290444364).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 242, -9.920837261312162).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 5, -8.608964332116201).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 240, -9.817399918966752).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 24, -9.815916413247388).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 25, -9.869627516965677).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 26, -9.914321571424049).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 130, -9.826954638804327).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 252, -9.940572360954468).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 131, -9.776752471323578).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 125, -9.806373122432605).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 197, -9.877919928426016).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 181, -9.957226082230271).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 182, -9.88685960237262).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 251, -9.973080483960292).
+flight:q([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(std)], 229, -9.925598005167895).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(dec)], 269, -9.777752736362272).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(inc)], 271, -9.52534818058165).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(std)], 270, -9.718879107175246).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 260, -9.826275826875786).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 258, -9.007738318156198).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 259, -8.855305220782512).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 264, -9.762080498973754).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 256, -9.545367560175906).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 265, -9.596212014418514).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 266, -9.758802422824097).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 255, -9.31944243487449).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 267, -9.614374050996329).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 261, -9.835577434955667).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 257, -9.192973977909764).
+flight:q([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 262, -9.772273071910323).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 81, -9.99526169437471).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 188, -9.992148224097384).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(inc)], 88, -9.992842183616112).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 82, -9.991103870176515).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 89, -9.932733502571105).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(inc)], 84, -9.951803670272401).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(std)], 85, -9.938041775494291).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 63, -9.986430396727144).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 67, -9.780220695170573).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 74, -9.986830542353484).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 146, -9.98609143879683).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 64, -9.985761211667212).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 65, -9.985839246763955).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 66, -9.978713484215373).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 70, -9.985834330523637).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 144, -9.984592730137187).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 1, -9.986266741710907).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 43, -9.980964073769535).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 44, -9.984123902279451).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 62, -9.983568155041011).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 221, -9.975244790250562).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 68, -9.990758005720407).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 75, -9.990507795313137).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 79, -9.991052392593929).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 80, -9.990858141315622).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 145, -9.990517961336018).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 76, -9.990343002098534).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 143, -9.98532470994169).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 219, -9.990247490378957).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 220, -9.990217328778819).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 18, -9.991688793971914).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 50, -9.991697070044244).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 51, -9.991713955664009).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 69, -9.991251325561986).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 73, -9.851663101250928).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 71, -9.986755891510631).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 77, -9.975265407357881).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 78, -9.986392233759734).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 83, -9.986688810354845).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 93, -9.96587014751456).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 72, -9.97959092647884).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 173, -9.982791267400852).
+flight:q([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 224, -9.986864683902759).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 10, -9.985922558216437).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 11, -9.986232235659234).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 132, -9.985935479630195).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 133, -9.986281241941008).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 139, -9.992111861762531).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 15, -9.978080520291236).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 49, -9.978757559706395).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 56, -9.991040869843266).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 135, -9.983844013647264).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 136, -9.97872997419423).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 12, -9.992192782046157).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 13, -9.987846459266898).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 14, -9.987570243153149).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 134, -9.986703836447932).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 217, -9.988099197419453).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(dec)], 170, -9.983215416342862).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(inc)], 168, -9.976474618419667).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(std)], 169, -9.984557512473362).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 48, -9.934391386912157).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 238, -9.966316326931805).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 141, -9.649250591234756).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 142, -9.96360656188678).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 172, -9.87031007301605).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 52, -9.954368898455323).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 209, -9.922370042769261).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 210, -9.51864745270231).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 231, -9.972563435060648).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 232, -9.53130963437732).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 7, -9.968820189165896).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 8, -9.952368339921714).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 9, -9.9486540878695).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 35, -9.989946306532854).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 39, -9.900951857185937).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 40, -9.970429711095091).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 41, -9.970021484842656).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 60, -9.940646999493605).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 137, -9.961641860052083).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 140, -9.814151800702259).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 16, -9.969601068146803).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 17, -9.957789670977444).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 53, -9.954011263116469).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 138, -9.97235159984117).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 218, -9.862134518567856).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 171, -9.974296226227331).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 167, -9.988252107540928).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 187, -10.001784540897631).
+flight:q([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 211, -9.983897890081607).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 86, -9.982132621606684).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 91, -9.961125184534328).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 87, -9.97542975080769).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 103, -9.985500897816024).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 102, -9.948834422066572).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 213, -9.98734148942123).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 94, -9.985405864065179).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 99, -9.984786419006252).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 104, -9.984189153577345).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 198, -9.971979509565058).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 100, -9.745501513497775).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 254, -9.884536450340148).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 90, -9.96715491862772).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 95, -9.983149025371581).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 96, -9.951869079995397).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 212, -9.983942287007636).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 92, -9.85012973961234).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 189, -9.939720591347136).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 97, -9.980933973819761).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 98, -9.851852918919104).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 101, -9.85073194428623).
+flight:q([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 263, -9.959118079489317).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 195, -9.630946546602777).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 214, -9.54533354160037).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 121, -9.824425666139952).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 193, -9.676096142928408).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 194, -9.55759569506554).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 276, -5.2399797416474545).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 274, -7.387374860961438).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 277, -3.7321243929024024).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 275, -3.426337066463756).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 273, -2.287551649352433).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 272, -2.377720391866307).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 119, -9.074056581794729).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 120, -9.064174362219807).
+flight:q([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 215, -8.826947496289014).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 158, -5.897040126696974).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 159, -5.920612017570099).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 174, -6.018288827058228).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 175, -6.074711041360356).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 150, -7.172736054403045).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 151, -7.048716607087706).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 222, -7.034781398881606).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 236, -7.032204342867447).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 2, -5.823194877649156).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 36, -5.4589155343487095).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 45, -5.672428354880813).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 243, -5.6334735616538145).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 147, -7.304709048622353).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 176, -7.1351853121824504).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 149, -8.471122926817728).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 31, -7.6453519839949635).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 57, -7.7003443880151865).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 148, -7.727597570625229).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 157, -7.117459016051715).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 201, -6.959315263148018).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 152, -7.5903820837932505).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 153, -7.571977146536483).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 154, -7.5629983094915305).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 155, -7.737295275038567).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 200, -7.9228288701265335).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 156, -7.2958405293543205).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 225, -7.407389141204149).
+flight:q([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 244, -7.38277378173262).
+flight:q([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 42, -7.229366884741539).
+flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 34, -9.88201005711595).
+flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 32, -10.305769225807849).
+flight:q([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 33, -10.276409418075351).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 278, -7.600080162984492).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 268, -8.21643603411047).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 279, -8.372009445140465).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 107, -8.28761143732825).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 105, -8.817711656712543).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 106, -7.744139452482886).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 114, -8.622864078708007).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 115, -8.618246283709325).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 192, -8.726387506396646).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 116, -6.97278435426571).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 109, -6.870425322808605).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 163, -7.987791786613206).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 190, -8.445600897924882).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 112, -7.730588651804169).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 226, -7.6527897010289525).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 248, -8.587326633765404).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 110, -8.126219884769013).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 111, -7.907654070148636).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 199, -7.879525317463411).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 108, -7.5341525541919605).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 117, -8.471094280034764).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 118, -8.469794926888916).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 161, -7.582495553841256).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 162, -8.458381483720233).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 113, -8.928155414014693).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 191, -8.968839686027007).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 202, -8.189381779012995).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 203, -8.58044012296969).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 160, -8.299416077292843).
+flight:q([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 227, -8.38722771731087).
+flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 247).
+flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 165).
+flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 230).
+flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 166).
+flight:best_r_action([distance_goal(close), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 205).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(dec)], 126).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(inc)], 128).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_left), plane_rol_trend(std)], 185).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(dec)], 124).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(inc)], 123).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(far_right), plane_rol_trend(std)], 183).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(dec)], 6).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(inc)], 47).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(horizontal), plane_rol_trend(std)], 5).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(dec)], 24).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(inc)], 130).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(left), plane_rol_trend(std)], 131).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(dec)], 125).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(inc)], 182).
+flight:best_r_action([distance_goal(far), orientation_goal(far_left), plane_rol(right), plane_rol_trend(std)], 229).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(dec)], 269).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(inc)], 271).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_left), plane_rol_trend(std)], 270).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 260).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 258).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 259).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 264).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 256).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 265).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 266).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 255).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 267).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 261).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 257).
+flight:best_r_action([distance_goal(far), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 262).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(dec)], 188).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(inc)], 88).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_left), plane_rol_trend(std)], 82).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(dec)], 89).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(inc)], 84).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(far_right), plane_rol_trend(std)], 85).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 67).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 66).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 221).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 75).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 143).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 69).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 73).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 93).
+flight:best_r_action([distance_goal(far), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 72).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(dec)], 10).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(inc)], 15).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_left), plane_rol_trend(std)], 134).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(dec)], 170).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(inc)], 168).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(far_right), plane_rol_trend(std)], 169).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(dec)], 48).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(inc)], 141).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 210).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 39).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(inc)], 140).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 218).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(dec)], 171).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(inc)], 167).
+flight:best_r_action([distance_goal(far), orientation_goal(left), plane_rol(right), plane_rol_trend(std)], 211).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 86).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 91).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 87).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 103).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 102).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 213).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 198).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 100).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 254).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 96).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 92).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 189).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 97).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 101).
+flight:best_r_action([distance_goal(far), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 263).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(dec)], 214).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(inc)], 193).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(far_right), plane_rol_trend(std)], 194).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(dec)], 276).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(inc)], 274).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(horizontal), plane_rol_trend(std)], 277).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(dec)], 275).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(inc)], 273).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(left), plane_rol_trend(std)], 272).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(dec)], 119).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(inc)], 120).
+flight:best_r_action([distance_goal(near), orientation_goal(far_right), plane_rol(right), plane_rol_trend(std)], 215).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(dec)], 158).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(inc)], 236).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(horizontal), plane_rol_trend(std)], 36).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(dec)], 176).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(inc)], 149).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(left), plane_rol_trend(std)], 31).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(dec)], 201).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(inc)], 154).
+flight:best_r_action([distance_goal(near), orientation_goal(in_front), plane_rol(right), plane_rol_trend(std)], 156).
+flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(horizontal), plane_rol_trend(std)], 42).
+flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(dec)], 34).
+flight:best_r_action([distance_goal(near), orientation_goal(left), plane_rol(left), plane_rol_trend(std)], 33).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(dec)], 278).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(inc)], 268).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_left), plane_rol_trend(std)], 279).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(dec)], 107).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(inc)], 106).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(far_right), plane_rol_trend(std)], 116).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(dec)], 109).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(inc)], 112).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(horizontal), plane_rol_trend(std)], 226).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(dec)], 110).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(inc)], 111).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(left), plane_rol_trend(std)], 199).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(dec)], 108).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(inc)], 202).
+flight:best_r_action([distance_goal(near), orientation_goal(right), plane_rol(right), plane_rol_trend(std)], 160).
+flight:q([distance_goal(close), elevation_goal(far_up)], 25, 1.125800215492519).
+flight:q([distance_goal(close), elevation_goal(up)], 11, 0.11937422837718697).
+flight:q([distance_goal(far), elevation_goal(down)], 21, -9.997049448997485).
+flight:q([distance_goal(far), elevation_goal(down)], 22, -9.997081690151981).
+flight:q([distance_goal(far), elevation_goal(down)], 26, -9.99707984005382).
+flight:q([distance_goal(far), elevation_goal(down)], 27, -9.997008002558106).
+flight:q([distance_goal(far), elevation_goal(down)], 32, -9.997222129274155).
+flight:q([distance_goal(far), elevation_goal(far_down)], 38, -9.97490604982148).
+flight:q([distance_goal(far), elevation_goal(far_up)], 37, -9.099998608407041).
+flight:q([distance_goal(far), elevation_goal(in_front)], 1, -9.999773671249976).
+flight:q([distance_goal(far), elevation_goal(in_front)], 2, -9.999832658551176).
+flight:q([distance_goal(far), elevation_goal(in_front)], 3, -9.999781680812836).
+flight:q([distance_goal(far), elevation_goal(in_front)], 7, -9.999872992261027).
+flight:q([distance_goal(far), elevation_goal(in_front)], 12, -9.999851069223874).
+flight:q([distance_goal(far), elevation_goal(up)], 15, -9.897315665014103).
+flight:q([distance_goal(far), elevation_goal(up)], 16, -9.976210728095293).
+flight:q([distance_goal(far), elevation_goal(up)], 30, -9.99975210312752).
+flight:q([distance_goal(far), elevation_goal(up)], 31, -9.963941742960378).
+flight:q([distance_goal(far), elevation_goal(up)], 35, -9.999885905788686).
+flight:q([distance_goal(near), elevation_goal(far_up)], 36, -9.094364629083149).
+flight:q([distance_goal(near), elevation_goal(in_front)], 4, -7.511124481969214).
+flight:q([distance_goal(near), elevation_goal(in_front)], 5, -7.2252750461483).
+flight:q([distance_goal(near), elevation_goal(in_front)], 8, -7.513012980214898).
+flight:q([distance_goal(near), elevation_goal(in_front)], 14, -5.656344351456075).
+flight:q([distance_goal(near), elevation_goal(in_front)], 18, -6.369322284173487).
+flight:q([distance_goal(near), elevation_goal(up)], 20, -8.388217335741249).
+flight:best_r_action([distance_goal(close), elevation_goal(far_up)], 25).
+flight:best_r_action([distance_goal(close), elevation_goal(up)], 11).
+flight:best_r_action([distance_goal(far), elevation_goal(down)], 27).
+flight:best_r_action([distance_goal(far), elevation_goal(far_down)], 38).
+flight:best_r_action([distance_goal(far), elevation_goal(far_up)], 37).
+flight:best_r_action([distance_goal(far), elevation_goal(in_front)], 1).
+flight:best_r_action([distance_goal(far), elevation_goal(up)], 15).
+flight:best_r_action([distance_goal(near), elevation_goal(far_up)], 36).
+flight:best_r_action([distance_goal(near), elevation_goal(in_front)], 14).
+flight:best_r_action([distance_goal(near), elevation_goal(up)], 20).
