@@ -15,8 +15,11 @@ Score of a flight, per mission goal (a goal never reached scores 0)::
 
 so the search sees progress long before a goal is passed within 100 ft. The result is the
 most likely table of the last distribution (labels of never-visited r-states: ``nil``),
-written as an ordinary policy folder (every possible r-action, Q 1 for the table's choice)
-that ``pyrelrl flight tables`` and ``eval`` score like any learned policy.
+flown once more on fresh turbulence seeds (its reported figures) and written as an ordinary
+policy folder (every possible r-action, Q 1 for the table's choice) that ``pyrelrl flight
+tables`` and ``eval`` score like any learned policy. Two diagnostic forms write only
+``ceiling.json``: ``within`` a learned policy's r-actions (what its learner could have
+chosen), and with a ``helper`` pilot flying one axis (which controller limits).
 """
 
 from __future__ import annotations
@@ -40,14 +43,12 @@ from pyrelrl.flight.sections import MISSION_COPY
 from pyrelrl.flight.sim import AILERON_GAIN, ELEVATOR_GAIN
 from pyrelrl.flight.tablepolicy import (
     KEEP,
-    RStateSpace,
     TableFlyer,
+    export_table,
     labels_of,
     policy_tables,
-    table_qtables,
 )
 from pyrelrl.flight.terms import rule_set
-from pyrelrl.learn.config import CONFIG_FILE
 from pyrelrl.progress import Progress
 
 RESULT_FILE = "ceiling.json"
@@ -122,6 +123,8 @@ SETUP_KEYS = (
     "helped",
 )
 """What a worker's flyer is made of (a job carries them beside its tables and seeds)."""
+ENVIRONMENT_KEYS = SETUP_KEYS[:-2]
+"""The settings a policy folder's ``[environment]`` records (no helper pilot there)."""
 
 
 def _key(job: Mapping[str, Any]) -> str:
@@ -336,7 +339,18 @@ def search(
     }
     _release(base)
     if not (settings.helper or settings.within):  # a whole table over every r-action
-        export_table(mission, spaces, {k: final[k].tolist() for k in kinds}, out, settings)
+        environment = {k: fields[k] for k in ENVIRONMENT_KEYS}
+        if settings.mission.endswith(".toml") and mission.path is not None:  # travels along
+            atomic_write_text(out / MISSION_COPY, Path(mission.path).read_text(encoding="utf-8"))
+            environment["mission"] = MISSION_COPY
+        export_table(
+            spaces,
+            {k: final[k].tolist() for k in kinds},
+            out,
+            environment=environment,
+            seed=settings.seed,
+            meta={"ceiling": RESULT_FILE},
+        )
     atomic_write_text(out / RESULT_FILE, json.dumps(result, indent=1))
     return result
 
@@ -391,51 +405,3 @@ def _score(
         for i, r in zip(range(j, len(plain), n), done[job["id"]], strict=True):
             results[i] = r
     return results
-
-
-def export_table(
-    mission: Mission,
-    spaces: Mapping[str, RStateSpace],
-    tables: Mapping[str, Sequence[int]],
-    out: Path,
-    settings: CeilingSettings,
-) -> None:
-    """The table as a policy folder: every possible r-action, Q 1 for the table's label."""
-    from pyrelrl import registry
-    from pyrelrl.learn.config import config_from_table
-    from pyrelrl.learn.export import export_policy
-
-    ref = settings.mission
-    if settings.mission.endswith(".toml") and mission.path is not None:  # travels along
-        atomic_write_text(out / MISSION_COPY, Path(mission.path).read_text(encoding="utf-8"))
-        ref = MISSION_COPY
-    spec = registry.get("flight")
-    learned = out / "learned.pl"
-    learned.unlink(missing_ok=True)  # a rerun writes the r-actions afresh
-    with spec.make_domain(learned=learned) as domain:
-        for kind in spaces:
-            domain.all_r_actions(kind)
-        q = table_qtables(domain, spaces, tables)
-        config = config_from_table(
-            {
-                "domain": "flight",
-                "name": "ceiling",
-                "description": "the best table policy of the cross-entropy search (no learning)",
-                "seed": settings.seed,
-                "environment": {
-                    "rules": settings.rules,
-                    "mission": ref,
-                    "turbulence": settings.turbulence,
-                    "aircraft": settings.aircraft,
-                    "control_hz": settings.control_hz,
-                    "aileron_gain": settings.aileron_gain,
-                    "elevator_gain": settings.elevator_gain,
-                },
-                "r_actions": {"source": "all", "exploration": False},
-                "learning": {"q_init": 0.0},
-                "training": {"episodes": 0},
-            },
-            spec.schema(),
-            out / CONFIG_FILE,
-        )
-        export_policy(domain, q, out, config=config, meta={"ceiling": RESULT_FILE})

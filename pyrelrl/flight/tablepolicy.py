@@ -243,3 +243,43 @@ def policy_tables(
             tables[kind] = row
             masks[kind] = mask
     return tables, masks
+
+
+def export_table(
+    spaces: Mapping[str, RStateSpace],
+    tables: Mapping[str, Sequence[int]],
+    out: Path,
+    *,
+    environment: Mapping[str, Any],
+    seed: int,
+    meta: Mapping[str, Any] | None = None,
+) -> None:
+    """A table as a policy folder of the flight domain: every possible r-action in
+    ``learned.pl``, Q 1 for the table's label, and a ``config.toml`` with ``environment``
+    as its ``[environment]`` and no learning."""
+    from pyrelrl import registry
+    from pyrelrl.learn.config import CONFIG_FILE, config_from_table
+    from pyrelrl.learn.export import export_policy
+
+    spec = registry.get("flight")
+    learned = out / "learned.pl"
+    learned.unlink(missing_ok=True)  # a rerun writes the r-actions afresh
+    with spec.make_domain(learned=learned) as domain:
+        for kind in spaces:
+            domain.all_r_actions(kind)
+        q = table_qtables(domain, spaces, tables)
+        config = config_from_table(
+            {
+                "domain": "flight",
+                "name": "ceiling",
+                "description": "the best table policy of the cross-entropy search (no learning)",
+                "seed": seed,
+                "environment": dict(environment),
+                "r_actions": {"source": "all", "exploration": False},
+                "learning": {"q_init": 0.0},
+                "training": {"episodes": 0},
+            },
+            spec.schema(),
+            out / CONFIG_FILE,
+        )
+        export_policy(domain, q, out, config=config, meta=meta)
