@@ -51,18 +51,6 @@ def test_shipped_missions(name: str) -> None:
     )
 
 
-def test_eight_goals_turns_both_ways_with_long_legs(eight_goals: Mission) -> None:
-    pts = [(0.0, 0.0)] + [(w.north_ft, w.east_ft) for w in eight_goals.waypoints]
-    bearings = [
-        math.degrees(math.atan2(b[1] - a[1], b[0] - a[0])) for a, b in itertools.pairwise(pts)
-    ]
-    turns = [(b - a + 180) % 360 - 180 for a, b in itertools.pairwise(bearings)]
-    assert any(t > 20 for t in turns) and any(t < -20 for t in turns)
-    for (a, b), turn in zip(itertools.pairwise(pts[1:]), turns, strict=True):
-        if abs(turn) > 40:
-            assert math.dist(a, b) >= 9000
-
-
 def _turns(m: Mission) -> list[float]:
     pts = [(0.0, 0.0)] + [(w.north_ft, w.east_ft) for w in m.waypoints]
     bearings = [
@@ -71,15 +59,26 @@ def _turns(m: Mission) -> list[float]:
     return [(b - a + 180) % 360 - 180 for a, b in itertools.pairwise(bearings)]
 
 
+def _long_legs_after_large_turns(m: Mission, least_ft: float) -> bool:
+    pts = [(w.north_ft, w.east_ft) for w in m.waypoints]
+    return all(
+        math.dist(a, b) >= least_ft
+        for (a, b), turn in zip(itertools.pairwise(pts), _turns(m), strict=True)
+        if abs(turn) > 40
+    )
+
+
+def test_eight_goals_turns_both_ways_with_long_legs(eight_goals: Mission) -> None:
+    turns = _turns(eight_goals)
+    assert any(t > 20 for t in turns) and any(t < -20 for t in turns)
+    assert _long_legs_after_large_turns(eight_goals, 9000)
+
+
 def test_the_chapter_s_training_mission_turns_only_left_and_table_2_opens_right() -> None:
     # footnote 4: the training mission involved only left turns; Table 2 starts with a right
     left = builtin_mission("eight_goals_left")
     assert all(t < -20 for t in _turns(left))
-    m = left
-    pts = [(w.north_ft, w.east_ft) for w in m.waypoints]
-    for (a, b), turn in zip(itertools.pairwise(pts), _turns(m), strict=True):
-        if abs(turn) > 40:
-            assert math.dist(a, b) >= 10000
+    assert _long_legs_after_large_turns(left, 10000)
     four = builtin_mission("four_goals")
     first = math.degrees(math.atan2(four.waypoints[0].east_ft, four.waypoints[0].north_ft))
     assert first - four.start.heading_deg > 20  # heading 0, first goal to the right
