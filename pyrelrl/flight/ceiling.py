@@ -38,7 +38,7 @@ import numpy as np
 from pyrelrl.experiments.sweep import check_backend, run_sweep
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.flight.evaluation import mission_data
-from pyrelrl.flight.mission import Mission, builtin_mission, load_mission, parse_mission
+from pyrelrl.flight.mission import mission_named, parse_mission
 from pyrelrl.flight.sections import MISSION_COPY
 from pyrelrl.flight.sim import AILERON_GAIN, ELEVATOR_GAIN
 from pyrelrl.flight.tablepolicy import (
@@ -89,13 +89,6 @@ class CeilingSettings:
     an r-state where it has none keeps the previous label (as its evaluation does)."""
     start_from: str | None = None
     """A policy folder whose greedy table gets half the initial distribution's mass."""
-
-
-def resolve_mission(name: str) -> Mission:
-    """A shipped mission's stem, or a mission file."""
-    if name.endswith(".toml") or "/" in name:
-        return load_mission(name)
-    return builtin_mission(name)
 
 
 def flight_score(info: Mapping[str, Any], goals: int) -> float:
@@ -253,7 +246,7 @@ def search(
     check_backend(backend, address)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    mission = resolve_mission(settings.mission)
+    mission = mission_named(settings.mission)
     kinds = rule_set(settings.rules)
     fields = asdict(settings)
     base = {k: fields[k] for k in SETUP_KEYS} | {"mission": mission_data(mission)}

@@ -160,3 +160,10 @@ def builtin_mission(name: str) -> Mission:
         known = sorted(p.stem for p in MISSIONS_DIR.glob("*.toml"))
         raise ConfigError(f"no shipped mission '{name}' (known: {', '.join(known)})", path)
     return load_mission(path)
+
+
+def mission_named(ref: str) -> Mission:
+    """A mission file (a ``.toml`` path or any existing file), else a shipped mission's stem."""
+    if ref.endswith(".toml") or Path(ref).exists():
+        return load_mission(ref)
+    return builtin_mission(ref)
