@@ -6,6 +6,7 @@ Also runnable on its own: ``python -m pyrelrl.flight.cli eval ...``.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from collections.abc import Callable, Sequence
@@ -16,7 +17,7 @@ from pyrelrl.core_cli import add_set_option
 from pyrelrl.errors import ConfigError, PyrelrlError
 from pyrelrl.experiments.sweep import BACKENDS
 from pyrelrl.fileio import atomic_write_text
-from pyrelrl.flight.mission import Mission, builtin_mission, load_mission
+from pyrelrl.flight.mission import Mission, mission_named
 from pyrelrl.flight.pilots import PILOT_NAMES
 from pyrelrl.flight.sim import AILERON_GAIN, AIRCRAFT, ELEVATOR_GAIN, MAX_TURBULENCE
 from pyrelrl.flight.terms import RULE_SETS
@@ -37,11 +38,7 @@ def _backend_options(sp: argparse.ArgumentParser) -> None:
 
 
 def _mission(ref: str | None, default: str) -> Mission:
-    if ref is None:
-        return builtin_mission(default)
-    if ref.endswith(".toml") or Path(ref).exists():
-        return load_mission(ref)
-    return builtin_mission(ref)
+    return mission_named(default if ref is None else ref)
 
 
 def _trained_mission(ref: str | None, policy: Policy, config: RunConfig) -> Mission:
@@ -273,25 +270,9 @@ def cmd_ceiling(args: argparse.Namespace) -> int:
     """The best table policy over a rule set's r-states (cross-entropy search)."""
     from pyrelrl.flight.ceiling import CeilingSettings, search
 
-    settings = CeilingSettings(
-        rules=args.rules,
-        mission=args.mission or "eight_goals",
-        turbulence=args.turbulence,
-        aircraft=args.aircraft,
-        control_hz=args.control_hz,
-        aileron_gain=args.aileron_gain,
-        elevator_gain=args.elevator_gain,
-        helper=args.helper or "",
-        helped=args.helped or "",
-        population=args.population,
-        elite=args.elite,
-        generations=args.generations,
-        flights=args.flights,
-        seed=args.seed,
-        final_flights=args.final_flights,
-        start_from=str(args.start_from) if args.start_from else None,
-        within=str(args.within) if args.within else None,
-    )
+    # The options are named after the settings' fields (step_size and floor keep defaults).
+    names = {f.name for f in dataclasses.fields(CeilingSettings)}
+    settings = CeilingSettings(**{k: v for k, v in vars(args).items() if k in names})
     result = search(
         settings,
         args.out,
@@ -402,23 +383,21 @@ def register(subparsers: Any) -> None:
     ce.add_argument(
         "--elevator-gain", type=float, default=ELEVATOR_GAIN, help="elevator per stick Y"
     )
-    ce.add_argument("--helper", choices=PILOT_NAMES, help="scripted pilot of one axis")
-    ce.add_argument("--helped", metavar="KIND", help="the kind whose axis --helper flies")
+    ce.add_argument("--helper", default="", choices=PILOT_NAMES, help="scripted pilot of one axis")
+    ce.add_argument("--helped", default="", metavar="KIND", help="the kind --helper flies")
     ce.add_argument("--population", type=_positive, default=48, help="tables per generation")
     ce.add_argument("--elite", type=_positive, default=6, help="best tables kept")
     ce.add_argument("--generations", type=_positive, default=30)
     ce.add_argument("--flights", type=_positive, default=2, help="flights per table")
     ce.add_argument("--final-flights", type=_positive, default=20, help="check of the result")
+    ce.add_argument("--within", metavar="DIR", help="search only this policy's r-actions")
     ce.add_argument(
-        "--within", type=Path, metavar="DIR", help="search only this policy's r-actions"
-    )
-    ce.add_argument(
-        "--start-from", type=Path, metavar="DIR", help="policy folder whose table starts the search"
+        "--start-from", metavar="DIR", help="policy folder whose table starts the search"
     )
     ce.add_argument("--out", required=True, metavar="DIR", help="policy folder to write")
     ce.add_argument("--workers", type=_positive, default=1, help=WORKERS_HELP)
     _backend_options(ce)
-    ce.set_defaults(func=cmd_ceiling)
+    ce.set_defaults(func=cmd_ceiling, mission="eight_goals")
 
     te = sub.add_parser("teach", help="exploration mode with you as the teacher (terminal)")
     flying(te)

@@ -185,3 +185,17 @@ def test_the_shipped_ceiling_flies_its_training_mission_by_default(tmp_path) -> 
     result = json.loads(out.read_text())
     assert result["mission"] == "eight-goals-left"
     assert result["pct_within_100ft"] == 100.0  # its Table 1 at turbulence 0
+
+
+def test_the_command_s_defaults_are_the_settings_defaults() -> None:
+    """Every ceiling option is named after a CeilingSettings field (cmd_ceiling relies on it)."""
+    import argparse
+    import dataclasses
+
+    parser = argparse.ArgumentParser()
+    cli.register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["flight", "ceiling", "--out", "x"])
+    names = {f.name for f in dataclasses.fields(CeilingSettings)}
+    given = {k: v for k, v in vars(args).items() if k in names}
+    assert names - set(given) == {"step_size", "floor"}
+    assert CeilingSettings(**given) == CeilingSettings()
