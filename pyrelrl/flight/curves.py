@@ -12,7 +12,9 @@ from pyrelrl.fileio import atomic_savefig
 
 def learning_curves(history: list[dict[str, Any]], block: int) -> dict[str, Any]:
     """Per block of flights: mean within-100/200 rates and how many flights passed every goal
-    within 100 ft laterally (aileron) and vertically (elevation), as in Figures 4-5."""
+    within 100 ft laterally (aileron) and vertically (elevation), as in Figures 4-5.
+    ``no_action_ends`` counts the flights that met an r-state without an r-action: their end,
+    unless ``[training] no_action = "continue"`` flew them on."""
     blocks = []
     for start in range(0, len(history), block):
         rows = history[start : start + block]

@@ -167,6 +167,53 @@ class WatkinsQLambda:
         return self.epsilon if self.learning else 0.0
 
 
+class HeldDecisions:
+    """Decisions in r-space: an r-action is held while the r-state stays the same.
+
+    The wrapped learner sees one transition per r-state change (Definition 4's r-MDP, whose
+    steps are r-transitions), not one per primitive step: its reward is the sum of the
+    primitive rewards over the hold plus ``decision_reward`` (the r-MDP's own step cost), and
+    it discounts by gamma once per decision. At 10 Hz a flight holds an aileron r-state about
+    30 steps, so the per-step reading carries a goal's +20 back 0.9**30 of the way; this one
+    carries it back one r-state per decision.
+    """
+
+    def __init__(self, inner: Agent, decision_reward: float = 0.0) -> None:
+        self.inner = inner
+        self.decision_reward = decision_reward
+        self._s: RState | None = None
+        self._a: int | None = None
+        self._reward = 0.0
+
+    # The training loop reads and sets these on the learner itself (schedules, checkpoints).
+    q = property(lambda self: self.inner.q, lambda self, v: setattr(self.inner, "q", v))
+    learning = property(
+        lambda self: self.inner.learning, lambda self, v: setattr(self.inner, "learning", v)
+    )
+    alpha = property(
+        lambda self: self.inner.alpha,
+        lambda self, v: setattr(self.inner, "alpha", v),
+    )
+    epsilon = property(
+        lambda self: self.inner.epsilon,
+        lambda self, v: setattr(self.inner, "epsilon", v),
+    )
+
+    def start(self, s: RState, ids: Sequence[int], rng: np.random.Generator) -> int:
+        self._s, self._a, self._reward = s, self.inner.start(s, ids, rng), 0.0
+        return self._a
+
+    def step(
+        self, r: float, s2: RState, ids2: Sequence[int], done: bool, rng: np.random.Generator
+    ) -> int | None:
+        self._reward += r
+        if not done and s2 == self._s and self._a in ids2:
+            return self._a
+        total, self._reward = self._reward + self.decision_reward, 0.0
+        self._s, self._a = s2, self.inner.step(total, s2, ids2, done, rng)
+        return self._a
+
+
 def _pair(s: RState | None, a: int | None) -> tuple[RState, int]:
     if s is None or a is None:
         raise RuntimeError("step() before start(): an episode starts with start()")

@@ -83,6 +83,15 @@ class LearningConfig:
     """Q(lambda) only."""
     q_init: float = -1.0
     """The value of every (r-state, r-action) pair not yet learned (the chapter: -1)."""
+    decisions: str = field(
+        default="step", metadata={"choices": ("step", "rstate"), "omit_default": True}
+    )
+    """``step``: a choice and an update at every primitive step (Algorithm 1 as written);
+    ``rstate``: an r-action is held until the r-state changes, one update per r-transition
+    (:class:`~pyrelrl.learn.agents.HeldDecisions`). Not with the model-based algorithms."""
+    decision_reward: float = field(default=0.0, metadata={"omit_default": True})
+    """``decisions = "rstate"`` only: reward added to every decision (the r-MDP's step cost;
+    e.g. -1 with the environment's own per-step reward set to 0)."""
 
 
 @dataclass(frozen=True)
@@ -102,7 +111,13 @@ class TrainingConfig:
     r-action is induced) instead of the episode ending."""
     max_steps: int = field(default=100_000, metadata={"min": 1})
     no_action_reward: float = -10.0
-    """Reward of a kind left without an applicable r-action (the episode then ends)."""
+    """Reward of a kind left without an applicable r-action."""
+    no_action: str = field(
+        default="end", metadata={"choices": ("end", "continue"), "omit_default": True}
+    )
+    """What follows a kind left without an applicable r-action: ``end`` the episode, or
+    ``continue`` with that kind repeating its last primitive action until an r-action applies
+    again (its learner's episode ends there with ``no_action_reward`` and starts afresh)."""
 
 
 @dataclass(frozen=True)
@@ -277,6 +292,7 @@ def parse_config(data: Mapping[str, Any], schema: Schema, src: Source | None = N
         k: build(cls, _table(data, k, src), src, (k,)) for k, cls in _CORE.items()
     }
     agents = _agents(_table(data, "agents", src), src)
+    _check_decisions(cores["learning"], agents, src)
     seeding = _seeding(_table(data, "seeding", src), schema, src)
     sections: dict[str, Any] = {
         k: build(cls, _table(data, k, src), src, (k,)) for k, cls in schema.sections.items()
@@ -302,6 +318,22 @@ def _agents(table: Mapping[str, Any], src: Source) -> dict[str, dict[str, Any]]:
         full = build(LearningConfig, overrides, src, ("agents", kind))
         out[kind] = {k: getattr(full, k) for k in overrides}
     return out
+
+
+def _check_decisions(
+    learning: LearningConfig, agents: Mapping[str, Mapping[str, Any]], src: Source
+) -> None:
+    """Held decisions wrap the model-free learners only (the planners' model counts every
+    primitive step)."""
+    where = [(("learning",), learning)] + [
+        (("agents", k), dataclasses.replace(learning, **o)) for k, o in agents.items()
+    ]
+    for key, lc in where:
+        if lc.decisions == "rstate" and lc.algorithm in MODEL_BASED:
+            raise src.error(
+                f'decisions = "rstate" works with q, sarsa and qlambda, not {lc.algorithm}',
+                key,
+            )
 
 
 def _seeding(table: Mapping[str, Any], schema: Schema, src: Source) -> SeedingConfig:

@@ -128,12 +128,17 @@ def run_episode(
     provenance: str = "",
     avoid_revisits: bool = False,
     options: dict[str, Any] | None = None,
+    no_action: str = "end",
 ) -> EpisodeResult:
     """Play one episode with one agent per kind; learn when the agents' ``learning`` is on.
 
     When a kind has no applicable r-action the teacher (if any) is asked and a new r-action
     is induced from the answer; without a teacher, or without an answer, that kind receives
-    ``no_action_reward`` and the episode ends (the chapter's -10).
+    ``no_action_reward`` (the chapter's -10) as the end of its learning episode. With
+    ``no_action="end"`` the whole episode ends there; with ``"continue"`` the kind repeats its
+    last primitive action and its learner starts afresh at the next r-state where some
+    r-action applies, as a greedy evaluation flies on (at the first step, with no action to
+    repeat, the episode still ends).
 
     With ``avoid_revisits`` (the env must be a :class:`RevisitingEnv`) the agent chooses only
     among instances that do not lead back to a state of this episode, while there are any.
@@ -141,6 +146,8 @@ def run_episode(
     """
     if avoid_revisits and not callable(getattr(env, "revisits", None)):
         raise TypeError(f"avoid_revisits needs an env with revisits(), not {type(env).__name__}")
+    if no_action not in ("end", "continue"):
+        raise ValueError(f"no_action must be 'end' or 'continue', not {no_action!r}")
     kinds = tuple(agents)
     out = EpisodeResult(
         reward=dict.fromkeys(kinds, 0.0),
@@ -163,8 +170,12 @@ def run_episode(
         out.terminated = True
         out.info = info  # the episode's figures (e.g. success: False) still count
         return out
+    actions: dict[str, Any] = {}
+    idle: set[str] = set()  # kinds repeating their last action (no_action="continue")
     while True:
-        actions = {k: choose_instance(views[k][1][chosen[k]], rng) for k in kinds}
+        for k in kinds:
+            if k not in idle:
+                actions[k] = choose_instance(views[k][1][chosen[k]], rng)
         state, reward, terminated, truncated, info = env.step(actions)
         out.steps += 1
         if out.steps >= max_steps:
@@ -177,19 +188,28 @@ def run_episode(
                 domain, kinds, state, teacher, out, provenance, out.steps
             ).items():
                 next_views[k] = _offer(env, domain, k, view, avoid_revisits)
-        stuck = [k for k in kinds if not terminated and not next_views[k][1]]
+        stuck = [k for k in kinds if not terminated and not next_views[k][1] and k not in idle]
         for k in kinds:
             r = float(rewards[k])
             if k in stuck:
                 r += no_action_reward
                 out.no_action[k] += 1
             out.reward[k] += r
+            if k in idle:
+                if not terminated and next_views[k][1]:
+                    idle.discard(k)
+                    s2, app2 = next_views[k]
+                    chosen[k] = agents[k].start(s2, sorted(app2), rng)
+                continue
             if terminated:
                 agents[k].step(r, (), [], True, rng)
                 continue
             s2, app2 = next_views[k]
             ids2 = sorted(app2)
-            if stuck:
+            if k in stuck and no_action == "continue":
+                agents[k].step(r, s2, ids2, True, rng)
+                idle.add(k)
+            elif stuck and no_action == "end":
                 # Without an r-action for one controller the flight cannot go on.
                 agents[k].step(r, s2, ids2, True, rng)
             elif truncated:
@@ -199,8 +219,9 @@ def run_episode(
                 nxt = agents[k].step(r, s2, ids2, False, rng)
                 assert nxt is not None  # the agent chooses while r-actions are on offer
                 chosen[k] = nxt
-        if stuck or stop:
-            out.terminated = terminated or bool(stuck)
+        ended = bool(stuck) and no_action == "end"
+        if ended or stop:
+            out.terminated = terminated or ended
             out.truncated = truncated and not out.terminated
             out.info = info
             return out

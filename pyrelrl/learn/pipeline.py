@@ -17,7 +17,7 @@ from typing import Any
 
 from pyrelrl.engine import Prolog
 from pyrelrl.errors import ConfigError
-from pyrelrl.learn.agents import Agent, make_agent
+from pyrelrl.learn.agents import Agent, HeldDecisions, make_agent
 from pyrelrl.learn.cloning import clone
 from pyrelrl.learn.config import MODEL_BASED, RunConfig
 from pyrelrl.learn.domain import Domain
@@ -155,6 +155,8 @@ def make_agents(config: RunConfig, tables: dict[str, QTable]) -> dict[str, Agent
             agents[kind] = PlanningAgent(q=q, alpha=lc.alpha, gamma=lc.gamma, epsilon=lc.epsilon)
         else:
             agents[kind] = make_agent(lc.algorithm, q, **hyper)
+            if lc.decisions == "rstate":
+                agents[kind] = HeldDecisions(agents[kind], lc.decision_reward)
     return agents
 
 
@@ -289,6 +291,7 @@ def _run(
         progress=progress,
         max_steps=t.max_steps,
         no_action_reward=t.no_action_reward,
+        no_action=t.no_action,
         teacher=teacher,
         avoid_revisits=t.avoid_revisits,
         schedules=make_schedules(config, kinds),

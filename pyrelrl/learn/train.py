@@ -95,6 +95,7 @@ def train(
     progress: bool = True,
     max_steps: int = 100_000,
     no_action_reward: float = -10.0,
+    no_action: str = "end",
     teacher: Teacher | None = None,
     avoid_revisits: bool = False,
     schedules: Mapping[str, Schedule] | None = None,
@@ -116,6 +117,7 @@ def train(
     policy's figures after n episodes. ``metric`` maps an episode row to a number shown in
     the progress bar. ``stop_at`` ends the run early after that episode, as an interruption
     would. ``extra`` is stored in every checkpoint and given back in ``TrainResult.extra``.
+    ``no_action`` is :func:`~pyrelrl.learn.loop.run_episode`'s.
     ``hook.after_episode`` runs after each episode (before its evaluation and checkpoint);
     its ``state()`` is checkpointed and restored on resume.
     """
@@ -157,6 +159,7 @@ def train(
             seed=episode_seed(seed, episode),
             max_steps=max_steps,
             no_action_reward=no_action_reward,
+            no_action=no_action,
             teacher=teacher,
             provenance=f"training episode {episode}",
             avoid_revisits=avoid_revisits,

@@ -81,6 +81,13 @@ def test_shipped_configs_are_valid() -> None:
     compact = configs["exp1_compact"]
     assert compact.seeding.strategy == "prior" and compact.seeding.params.weight == 20.0
     assert compact.training.teacher and compact.section("demonstrations").teacher == "discrete"
+    # The r-space reading of experiment 1 deviates from it in the keys its header lists only.
+    deviations = configs["exp1_rspace"].differences(configs["exp1"])
+    assert set(deviations) - {"name", "description"} == {
+        "learning.decision_reward",
+        "learning.decisions",
+        "rewards.step",
+    }, deviations
     default = load(SPEC.default_config())
     assert default.training.episodes == 600 and default.section("environment").rules == "compact"
 
