@@ -23,10 +23,10 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from pyrelrl.learn.cloning import Frame
-from pyrelrl.learn.config import PreferenceParams, PriorParams, ReturnsParams
 from pyrelrl.learn.domain import Domain
 from pyrelrl.learn.loop import offered
 from pyrelrl.learn.qtable import QTable
+from pyrelrl.learn.seeding_params import PreferenceParams, PriorParams, ReturnsParams
 
 
 @dataclass(frozen=True)
