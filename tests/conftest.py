@@ -28,6 +28,19 @@ def prolog(backend: str):
     return get_prolog(backend)
 
 
+@pytest.fixture
+def toy(prolog, tmp_path):
+    """The grid world's Domain with its learned r-actions in a fresh ``learned.pl``."""
+    from pyrelrl.learn import Domain
+
+    d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
+    d.reset_learned()
+    yield d
+    if not d.closed:
+        d.reset_learned()
+        d.close()
+
+
 @pytest.fixture(scope="module")
 def local_ray() -> Iterator[None]:
     """One real local Ray of 2 CPUs for a test module (starting one costs seconds);

@@ -9,19 +9,10 @@ import pytest
 from examples.gridworld.gridworld import GridEnv
 from pyrelrl.engine import Term
 from pyrelrl.errors import ConfigError
-from pyrelrl.learn import Domain, QTable, RQLearning, run_episode
+from pyrelrl.learn import QTable, RQLearning, run_episode
 from pyrelrl.learn.agents import HeldDecisions
 from pyrelrl.learn.config import Schema, config_from_table
 from pyrelrl.learn.pipeline import make_agents
-from tests.conftest import TOY_RULES
-
-
-@pytest.fixture
-def toy(prolog, tmp_path):
-    d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
-    yield d
-    d.reset_learned()
-    d.close()
 
 
 def test_an_r_action_is_held_and_rewarded_once_per_r_transition():

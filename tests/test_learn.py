@@ -31,14 +31,6 @@ from pyrelrl.learn.checkpoint import LATEST, PREVIOUS, load_checkpoint, save_che
 from tests.conftest import TOY_RULES
 
 
-@pytest.fixture
-def toy(prolog, tmp_path):
-    d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
-    yield d
-    d.reset_learned()
-    d.close()
-
-
 def expert_frames(
     env: GridEnv,
     episodes: int,

@@ -21,16 +21,6 @@ def move(d):
     return Term("move", d)
 
 
-@pytest.fixture
-def toy(prolog, tmp_path):
-    d = Domain(TOY_RULES, prolog=prolog, learned=tmp_path / "learned.pl")
-    d.reset_learned()
-    yield d
-    if not d.closed:
-        d.reset_learned()
-        d.close()
-
-
 def test_rstate_is_sorted_set_of_feature_atoms(toy):
     assert toy.kinds() == ["nav", "navp"]
     assert toy.rstate("navp", grid(0, 3, 4, 3)) == (
