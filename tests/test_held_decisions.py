@@ -6,12 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from examples.gridworld.gridworld import GridEnv
+from examples.gridworld.gridworld import ExpertTeacher, GridEnv
 from pyrelrl.engine import Term
 from pyrelrl.errors import ConfigError
-from pyrelrl.learn import QTable, RQLearning, run_episode
+from pyrelrl.learn import QTable, RQLearning, explore, run_episode
 from pyrelrl.learn.agents import HeldDecisions
 from pyrelrl.learn.config import Schema, config_from_table
+from pyrelrl.learn.exploration import UniformChooser
 from pyrelrl.learn.pipeline import make_agents
 
 
@@ -118,3 +119,22 @@ def test_the_training_config_names_what_follows_no_action():
     with pytest.raises(ConfigError, match="end, continue|one of"):
         config_from_table({"domain": "toy", "training": {"no_action": "pause"}}, Schema())
     assert "no_action =" not in config_from_table({"domain": "toy"}, Schema()).to_toml()
+
+
+def test_held_exploration_keeps_a_uniform_choice_while_the_r_state_lasts():
+    rng = np.random.default_rng(0)
+    ids = list(range(8))
+    plain = UniformChooser()
+    plain.start("s", ids, rng)
+    assert len({plain.step(0.0, "s", ids, False, rng) for _ in range(50)}) > 1
+    held = HeldDecisions(UniformChooser())
+    a = held.start("s", ids, rng)
+    assert {held.step(0.0, "s", ids, False, rng) for _ in range(50)} == {a}
+
+
+def test_exploration_with_held_choices_still_asks_the_teacher_until_nothing_new(toy):
+    env = GridEnv()
+    teacher = ExpertTeacher(env)
+    report = explore(env, toy, teacher, seed=5, patience=10, max_episodes=300, held=("nav",))
+    assert report.converged and report.per_episode[-10:] == [0] * 10
+    assert report.induced["nav"] == len(toy.r_action_ids("nav")) == teacher.asked > 0

@@ -96,3 +96,27 @@ def test_python_and_prolog_make_the_same_greedy_choice(prolog, tmp_path):
 def _text(state: Term) -> str:
     # The states are grid(X, Y, GX, GY, N) of small integers: safe to write as text here.
     return f"grid({','.join(str(int(a)) for a in state.args)})"
+
+
+@pytest.mark.parametrize(("decisions", "held"), [("step", ()), ("rstate", ("nav",))])
+def test_exploration_holds_its_choices_when_configured(
+    prolog, tmp_path, monkeypatch, decisions, held
+):
+    import pyrelrl.learn.pipeline as pipeline
+
+    seen = []
+    real = pipeline.explore
+
+    def recording(*args, **kwargs):
+        seen.append(tuple(kwargs["held"]))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(pipeline, "explore", recording)
+    cfg = config(
+        "r_actions.exploration=true",
+        f'r_actions.exploration_decisions="{decisions}"',
+        "training.episodes=0",
+    )
+    run(SPEC, cfg, tmp_path / "run", prolog=prolog, progress=False).policy.close()
+    assert seen == [held]
+    assert ("exploration_decisions" in (tmp_path / "run" / "config.toml").read_text()) == bool(held)

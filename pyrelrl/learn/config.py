@@ -58,6 +58,11 @@ class RActionsConfig:
     r-action applies, until ``patience`` episodes in a row add none."""
     patience: int = field(default=20, metadata={"min": 1})
     max_exploration_episodes: int = field(default=200, metadata={"min": 0})
+    exploration_decisions: str = field(
+        default="step", metadata={"choices": ("step", "rstate"), "omit_default": True}
+    )
+    """``step``: a uniform choice at every primitive step; ``rstate``: one held until the
+    r-state changes (as ``[learning] decisions``), so exploratory episodes go further."""
 
 
 MODEL_BASED = ("value_iteration", "dyna", "prioritized_sweeping")

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from pyrelrl.learn.agents import Agent, HeldDecisions
 from pyrelrl.learn.domain import Domain, RState
 from pyrelrl.learn.loop import RelationalEnv, Teacher, run_episode
 from pyrelrl.learn.qtable import QTable
@@ -50,14 +51,18 @@ def explore(
     max_steps: int = 100_000,
     progress: bool = False,
     on_episode: Callable[[int, ExplorationReport], None] | None = None,
+    held: Collection[str] = (),
 ) -> ExplorationReport:
     """Run exploratory episodes until ``patience`` consecutive ones add no r-action.
 
     The r-action to apply is chosen uniformly among the applicable ones (a learner with
-    epsilon = 1 and no updates); its instantiation uniformly as always.
+    epsilon = 1 and no updates); its instantiation uniformly as always. Kinds in ``held``
+    keep their choice until their r-state changes (:class:`~pyrelrl.learn.agents.HeldDecisions`).
     """
     report = ExplorationReport(induced=dict.fromkeys(env.kinds, 0))
-    agents = {k: UniformChooser() for k in env.kinds}
+    agents: dict[str, Agent] = {
+        k: HeldDecisions(UniformChooser()) if k in held else UniformChooser() for k in env.kinds
+    }
     quiet = 0
     bar = Progress(max_episodes, "exploring", enabled=progress)
     for episode in range(max_episodes):

@@ -119,6 +119,7 @@ def prepare(
             max_episodes=ra.max_exploration_episodes,
             max_steps=config.training.max_steps,
             progress=progress,
+            held=kinds if ra.exploration_decisions == "rstate" else (),
         )
         report["exploration"] = {
             "episodes": ex.episodes,
