@@ -1,7 +1,8 @@
 """Learning over r-states and r-actions: the one pipeline (clone -> explore -> seed -> train ->
 evaluate -> export), the one greedy Policy, and the pieces it is made of: Q-tables,
 rQ-learning, SARSA, Q(lambda), behavioural cloning, exploration with a teacher, Q seeding,
-LWR continuous actions, checkpoints and run folders."""
+continuous actions (LWR regression, or the chapter's triangulated corrections), checkpoints
+and run folders."""
 
 from pyrelrl.learn.agents import ALGORITHMS, RQLearning, Sarsa, WatkinsQLambda, make_agent
 from pyrelrl.learn.cloning import CloningReport, Frame, clone
@@ -25,6 +26,7 @@ from pyrelrl.learn.qtable import QTable
 from pyrelrl.learn.runs import RunFolder
 from pyrelrl.learn.seeding import Demonstrations, Transition, seed_q
 from pyrelrl.learn.train import TrainResult, episode_rng, episode_seed, train
+from pyrelrl.learn.triangulation import TriangulatedRegisters
 
 __all__ = [
     "ALGORITHMS",
@@ -54,6 +56,7 @@ __all__ = [
     "Teacher",
     "TrainResult",
     "Transition",
+    "TriangulatedRegisters",
     "UniformChooser",
     "Violation",
     "WatkinsQLambda",

@@ -86,7 +86,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--policy", type=Path, default=None, help="policy folder (default: shipped)")
     ev.add_argument("--map", help="evaluation.map (default: the policy's training map)")
     ev.add_argument("--task", choices=["navigate", "follow"], help="check the policy's task")
-    ev.add_argument("--mode", choices=["discrete", "continuous"], help="evaluation.mode")
+    ev.add_argument(
+        "--mode", choices=["discrete", "continuous", "triangulated"], help="evaluation.mode"
+    )
     ev.add_argument("--tasks", type=int, nargs="*", default=None, help="evaluation.tasks")
     ev.add_argument("--max-steps", type=int, help="evaluation.max_steps")
     ev.add_argument("--runs", type=int, default=None, help="runs (default: each task once)")
@@ -117,7 +119,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "experiments",
         help="the chapter's 120 experiments, table and plots",
         description="Every map x policy (one trial each: the planner expert's runs and the "
-        "policy in both modes); with --workers N or --backend ray the trials run in parallel "
+        "policy in every mode); with --workers N or --backend ray the trials run in parallel "
         "and the outputs are the serial run's (docs/cluster.md).",
     )
     ex.add_argument("--out", type=Path, default=Path("runs/robot_experiments"))
@@ -168,6 +170,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         "into --out",
     )
     ex.set_defaults(func=cmd_experiments)
+
+    rg = rsub.add_parser(
+        "registers",
+        help="write a policy folder's lwr.json and triangulation.json again from its traces",
+        description="Records the traces of the folder's config.toml again (deterministic) "
+        "and writes both register files atomically; the policy itself is not touched.",
+    )
+    rg.add_argument("--policy", type=Path, required=True, help="policy folder")
+    rg.set_defaults(func=cmd_registers)
 
 
 def _positive(text: str) -> int:
@@ -346,4 +357,20 @@ def cmd_experiments(args: argparse.Namespace) -> int:
         f"written: {args.out}/experiments.json, summary.md"
         + ("" if args.no_plots else ", paths_*.png, bars_*.png")
     )
+    return 0
+
+
+def cmd_registers(args: argparse.Namespace) -> int:
+    import tempfile
+
+    from pyrelrl.learn import Policy
+    from pyrelrl.learn.config import CONFIG_FILE
+    from pyrelrl.robot.spec import SPEC, write_registers
+
+    folder: Path = args.policy
+    config = _config(folder / CONFIG_FILE, [], [])
+    with Policy.load(folder) as pol, tempfile.TemporaryDirectory() as tmp:
+        demos = SPEC.demonstrations(config, Path(tmp), progress=False)
+        db, tri = write_registers(pol.domain, config, demos, folder)
+    print(f"{folder}: {len(db)} LWR registers, {len(tri)} triangulation registers")
     return 0

@@ -10,11 +10,11 @@ from typing import Any
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.learn import Policy
 from pyrelrl.robot.evaluation import MODES, evaluate_policy, expert_runs, kind_tasks
-from pyrelrl.robot.lwr import read_lwr
+from pyrelrl.robot.lwr import read_lwr, read_triangulation
 from pyrelrl.robot.maps import load_map
 
 CLAIMS = {
-    "success_rate": ">= 95% on maps not trained on, both modes",
+    "success_rate": ">= 95% on maps not trained on, every mode",
     "continuous": "lower path error and proximity penalty than discrete (target >= 30%), "
     "shorter time",
 }
@@ -22,21 +22,30 @@ FIGURES = ("success_rate", "path_error", "proximity_penalty", "time_s")
 
 
 def run_demo(out: Path, *, seed: int = 0, map_name: str = "map2", tasks: int = 3) -> dict[str, Any]:
-    """Drive the first ``tasks`` navigate tasks of ``map_name`` in both modes; print the
+    """Drive the first ``tasks`` navigate tasks of ``map_name`` in every mode; print the
     table and write ``demo.json`` into ``out``."""
     from pyrelrl.robot.spec import shipped_policy
 
     folder = shipped_policy("navigate")
     m = load_map(map_name)
     ids = kind_tasks(m, "navigate")[:tasks]
-    lwr = read_lwr(folder)
+    lwr, tri = read_lwr(folder), read_triangulation(folder)
     experts = expert_runs(m, "navigate", ids)
     with Policy.load(folder) as policy:
         rows = {
             mode: evaluate_policy(
-                policy, m, mode, lwr=lwr, tasks=ids, seed=seed, experts=experts, progress=True
+                policy,
+                m,
+                mode,
+                lwr=lwr,
+                triangulation=tri,
+                tasks=ids,
+                seed=seed,
+                experts=experts,
+                progress=True,
             )
             for mode in MODES
+            if mode != "triangulated" or tri is not None
         }
     disc, cont = rows["discrete"], rows["continuous"]
     lower = {

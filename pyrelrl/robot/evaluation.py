@@ -1,5 +1,6 @@
 """Evaluation of a robot policy: every task of its kind on a map, driven by the greedy policy
-in discrete or continuous (LWR) mode, scored by :func:`pyrelrl.robot.run.run_task` (path
+in discrete, continuous (LWR regression) or triangulated (the chapter's continuous actions)
+mode, scored by :func:`pyrelrl.robot.run.run_task` (path
 error against the planner expert's driven path for the same task, proximity penalty, time).
 
 Run ``j`` of an evaluation drives the kind's task ``ids[j % len(ids)]`` (task index ``i``)
@@ -16,10 +17,10 @@ from typing import Any
 import numpy as np
 
 from pyrelrl.errors import ConfigError
-from pyrelrl.learn import LWRDatabase, Policy
+from pyrelrl.learn import LWRDatabase, Policy, TriangulatedRegisters
 from pyrelrl.progress import Progress
 from pyrelrl.robot.experts import make_driver
-from pyrelrl.robot.lwr import lwr_key
+from pyrelrl.robot.lwr import anchors, lwr_key
 from pyrelrl.robot.maps import RobotMap
 from pyrelrl.robot.observation import Observation
 from pyrelrl.robot.places import default_classifier
@@ -30,7 +31,7 @@ from pyrelrl.robot.state import task_kind
 from pyrelrl.robot.teaching import Taught, Teacher, scripted_teacher
 from pyrelrl.robot.world import DISCRETE_COMMANDS, World
 
-MODES = ("discrete", "continuous")
+MODES = ("discrete", "continuous", "triangulated")
 LAP_SEEDS = 1000
 
 
@@ -39,7 +40,9 @@ class PolicyController:
 
     Each decision: state term -> :meth:`Policy.act` (r-state, offered r-actions, the one
     greedy rule) -> discrete command, or (``continuous``) the LWR over the registers of the
-    same r-state and action, falling back to the discrete command without a register. Where
+    same r-state and action, or (``triangulated``) the discrete command plus the chapter's
+    triangulated corrections of the registers of the same r-state; both fall back to the
+    discrete command without a register of weight. Where
     no r-action applies the teacher answers (counted in ``counts["teacher"]``; the default
     is the scripted route teacher); with no teacher, or a teacher who gives no answer, the
     run ends there (``quit_reason`` ``no_action``, counted in ``counts["unanswered"]``). With
@@ -53,6 +56,7 @@ class PolicyController:
         mode: str,
         *,
         lwr: LWRDatabase | None = None,
+        triangulation: TriangulatedRegisters | None = None,
         seed: int = 0,
         teacher: Teacher | None = scripted_teacher,
         taught: Taught | None = None,
@@ -62,7 +66,12 @@ class PolicyController:
             raise ValueError(f"mode must be discrete or continuous, not {mode!r}")
         if mode == "continuous" and lwr is None:
             raise ValueError("the continuous mode needs the policy's LWR registers (lwr.json)")
+        if mode == "triangulated" and triangulation is None:
+            raise ValueError(
+                "the triangulated mode needs the policy's registers (triangulation.json)"
+            )
         self.policy, self.mode, self.lwr = policy, mode, lwr
+        self.triangulation = triangulation
         self.kind = policy.kinds[0]
         self.planner = GridPlanner(robot_map)
         self.rng = np.random.default_rng(seed)
@@ -99,6 +108,13 @@ class PolicyController:
             if cmd is not None:
                 self.counts["lwr"] += 1
                 return float(cmd[0]), float(cmd[1])
+            self.counts["fallback"] += 1
+        elif self.mode == "triangulated" and self.triangulation is not None:
+            v, omega = DISCRETE_COMMANDS[action]
+            fix = self.triangulation.correction(decision.rstate, anchors(term))
+            if fix is not None:
+                self.counts["lwr"] += 1
+                return v + float(fix[0]), omega + float(fix[1])
             self.counts["fallback"] += 1
         return DISCRETE_COMMANDS[action]
 
@@ -163,6 +179,7 @@ def evaluate_policy(
     mode: str,
     *,
     lwr: LWRDatabase | None = None,
+    triangulation: TriangulatedRegisters | None = None,
     tasks: Sequence[int] | None = None,
     runs: int | None = None,
     seed: int = 0,
@@ -199,6 +216,7 @@ def evaluate_policy(
             robot_map,
             mode,
             lwr=lwr,
+            triangulation=triangulation,
             seed=noise,
             teacher=teacher,
             taught=taught,

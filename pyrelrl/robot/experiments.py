@@ -1,9 +1,11 @@
 """The chapter's 120 experiments: every map x (10 navigate + 10 follow tasks) x (discrete,
-continuous) with the policies learned on map1; a summary JSON, a Markdown table, the paths
-and the bar charts of Figures 11-12 (:mod:`pyrelrl.robot.figures`).
+continuous) with the policies learned on map1, plus the continuous commands made the
+chapter's way (``triangulated``, when the folder has ``triangulation.json``); a summary
+JSON, a Markdown table, the paths (expert, discrete, continuous) and the bar charts of
+Figures 11-12 (:mod:`pyrelrl.robot.figures`).
 
 One map x policy is one trial (:func:`experiment_trial`): the planner expert's runs and the
-policy in both modes. With ``workers`` > 1 or ``backend="ray"`` the trials run through
+policy in every mode. With ``workers`` > 1 or ``backend="ray"`` the trials run through
 :func:`~pyrelrl.experiments.sweep.run_sweep` (each worker loads the policy with its own
 Prolog); the driver writes every output file, so the outputs equal the serial run's.
 """
@@ -30,7 +32,7 @@ from pyrelrl.robot.evaluation import (
     task_row,
 )
 from pyrelrl.robot.figures import bar_figures
-from pyrelrl.robot.lwr import read_lwr
+from pyrelrl.robot.lwr import read_lwr, read_triangulation
 from pyrelrl.robot.maps import RobotMap, load_map
 from pyrelrl.robot.run import leader_route_score
 from pyrelrl.robot.state import task_kind
@@ -51,15 +53,25 @@ def experiment_trial(trial: dict[str, Any]) -> str:
     results: list[dict[str, Any]] = []
     # One open Domain per module: the policy is closed before the next trial loads one.
     with Policy.load(folder) as pol:
-        lwr = read_lwr(folder)
+        lwr, tri = read_lwr(folder), read_triangulation(folder)
         exp = expert_runs(m, kind, ids)
         erows = [task_row(i, r) for i, r in sorted(exp.items())]
         experts.append({"map": trial["name"], "task": kind, "mode": "expert", **summary(erows)})
         if task_kind(kind) == "follow":
             experts.append(_leader_route_summary(m, kind, sorted(exp)))
         paths: dict[str, Any] = {"expert": [exp[i].path.tolist() for i in sorted(exp)]}
-        for mode in MODES:
-            res = evaluate_policy(pol, m, mode, lwr=lwr, tasks=ids, experts=exp, keep_paths=True)
+        # A folder trained before triangulation.json existed: `pyrelrl robot registers`.
+        for mode in (md for md in MODES if md != "triangulated" or tri is not None):
+            res = evaluate_policy(
+                pol,
+                m,
+                mode,
+                lwr=lwr,
+                triangulation=tri,
+                tasks=ids,
+                experts=exp,
+                keep_paths=True,
+            )
             paths[mode] = res.pop("paths")
             results.append(res)
     # Text, not a dict: a sweep stores results with sorted keys, and experiments.json keeps
@@ -187,6 +199,8 @@ def _averages(results: list[dict[str, Any]]) -> dict[str, Any]:
     avg: dict[str, Any] = {}
     for mode in MODES:
         rows = [r for r in results if r["mode"] == mode]
+        if not rows:
+            continue
         avg[mode] = {
             k: float(np.mean([r[k] for r in rows if r[k] is not None]))
             for k in ("success_rate", "path_error", "proximity_penalty", "time_s")

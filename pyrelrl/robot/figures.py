@@ -1,5 +1,6 @@
 """The chapter's Figures 11-12 as bar charts: path error, proximity penalty and time per map,
-the discrete against the continuous (LWR) mode, one PNG per task, from the rows of an
+the discrete against the continuous modes (LWR regression, and the chapter's triangulated
+corrections where the experiments ran them), one PNG per task, from the rows of an
 ``experiments.json`` (:func:`pyrelrl.robot.experiments.run_experiments`).
 
 The proximity penalty is negative (the closer to obstacles, the more negative); its bars
@@ -21,8 +22,8 @@ MEASURES = (
     ("proximity_penalty", "|proximity penalty|", abs),
     ("time_s", "time (s)", lambda v: v),
 )
-MODES = ("discrete", "continuous")
-COLOURS = {"discrete": "tab:red", "continuous": "tab:blue"}
+MODES = ("discrete", "continuous", "triangulated")
+COLOURS = {"discrete": "tab:red", "continuous": "tab:blue", "triangulated": "tab:green"}
 
 
 def read_experiments(path: Path) -> dict[str, Any]:
@@ -38,6 +39,13 @@ def read_experiments(path: Path) -> dict[str, Any]:
     return data
 
 
+def modes_of(data: dict[str, Any], task: str) -> list[str]:
+    """The modes of :data:`MODES` that ``data`` has rows of for ``task`` (discrete and
+    continuous always; triangulated only where the experiments ran it)."""
+    present = {r["mode"] for r in data["results"] if r["task"] == task}
+    return [m for m in MODES if m in present or m != "triangulated"]
+
+
 def bar_values(data: dict[str, Any], task: str) -> dict[str, dict[str, list[float]]]:
     """measure -> mode -> one value per map (maps in the order of :func:`maps_of`)."""
     rows = {(r["map"], r["mode"]): r for r in data["results"] if r["task"] == task}
@@ -45,7 +53,7 @@ def bar_values(data: dict[str, Any], task: str) -> dict[str, dict[str, list[floa
     out: dict[str, dict[str, list[float]]] = {}
     for key, _, show in MEASURES:
         out[key] = {}
-        for mode in MODES:
+        for mode in modes_of(data, task):
             missing = [m for m in maps if (m, mode) not in rows]
             if missing:
                 raise InputError(f"no {task} {mode} row for map(s) {', '.join(missing)}")
@@ -59,21 +67,21 @@ def maps_of(data: dict[str, Any], task: str) -> list[str]:
 
 def bar_figures(data: dict[str, Any], out: Path) -> list[Path]:
     """``bars_<task>.png`` in ``out`` for every task of ``data``: three panels (path error,
-    proximity penalty, time), a pair of bars per map, the continuous bar labelled with its
-    change against the discrete one."""
+    proximity penalty, time), a group of bars per map (one per mode), each continuous bar
+    labelled with its change against the discrete one."""
     matplotlib = require("matplotlib", "the robot's bar charts")
     matplotlib.use("Agg")
     plt = require("matplotlib.pyplot", "the robot's bar charts")
     files = []
     for task in sorted({r["task"] for r in data["results"]}):
-        maps, values = maps_of(data, task), bar_values(data, task)
+        maps, values, modes = maps_of(data, task), bar_values(data, task), modes_of(data, task)
         fig, axes = plt.subplots(1, len(MEASURES), figsize=(4 * len(MEASURES), 3.6))
         for ax, (key, label, _) in zip(axes, MEASURES, strict=True):
-            width = 0.38
-            for j, mode in enumerate(MODES):
-                xs = [i + (j - 0.5) * width for i in range(len(maps))]
+            width = 0.76 / len(modes)
+            for j, mode in enumerate(modes):
+                xs = [i + (j - (len(modes) - 1) / 2) * width for i in range(len(maps))]
                 bars = ax.bar(xs, values[key][mode], width, label=mode, color=COLOURS[mode])
-                if mode == "continuous":
+                if mode != "discrete":
                     for bar, d, c in zip(
                         bars, values[key]["discrete"], values[key][mode], strict=True
                     ):

@@ -2,15 +2,18 @@
 
 ``pyrelrl train robot`` (or ``pyrelrl robot train``) runs ``domains/robot/train.toml``:
 traces of the scripted drivers -> behavioural cloning -> Q seeded from the traces' returns
--> rQ-learning with the route teacher -> the exported policy, plus the LWR registers
-(``lwr.json``) built from the same traces for the continuous mode. The robot's own sections:
+-> rQ-learning with the route teacher -> the exported policy, plus the registers built from
+the same traces for the continuous modes (``lwr.json``: LWR regression; ``triangulation.json``:
+the chapter's triangulated corrections). The robot's own sections:
 
 ``[environment]``   ``map`` (a shipped map name or a ``.toml`` file), ``kind`` (the feature
                     kind: navigate, follow, chapter_navigate, chapter_follow)
 ``[demonstrations]`` ``traces`` recorded by ``drivers`` in turn, or the trace ``files``
                     (``.jsonl`` files or folders) instead
-``[lwr]``           ``scale`` of the LWR features, ``speed_power`` of the register weights
-``[evaluation]``    ``map`` ("" = the training map), ``mode`` (discrete or continuous),
+``[lwr]``           ``scale`` of the LWR features, ``speed_power`` of the register weights,
+                    ``bandwidth`` (m) of the triangulated mode's kernel
+``[evaluation]``    ``map`` ("" = the training map), ``mode`` (discrete, continuous or
+                    triangulated),
                     ``tasks`` (indices; empty = every task of the kind), ``max_steps``
 
 Map files are looked up relative to the configuration's folder, then as a file of that name
@@ -27,14 +30,26 @@ from typing import Any
 
 from pyrelrl.errors import ConfigError
 from pyrelrl.fileio import atomic_write_text
-from pyrelrl.learn import Policy, RunConfig
+from pyrelrl.learn import Domain, LWRDatabase, Policy, RunConfig, TriangulatedRegisters
 from pyrelrl.learn.config import CONFIG_FILE
 from pyrelrl.learn.pipeline import RunContext
 from pyrelrl.registry import DomainSpec
 from pyrelrl.robot.env import RobotEnv
 from pyrelrl.robot.evaluation import MODES, evaluate_policy
 from pyrelrl.robot.experts import DRIVERS
-from pyrelrl.robot.lwr import LWR_FEATURES, LWR_FILE, LWR_SCALE, build_lwr, lwr_to_json, read_lwr
+from pyrelrl.robot.lwr import (
+    BANDWIDTH_M,
+    LWR_FEATURES,
+    LWR_FILE,
+    LWR_SCALE,
+    TRIANGULATION_FILE,
+    build_lwr,
+    build_triangulation,
+    lwr_to_json,
+    read_lwr,
+    read_triangulation,
+    triangulation_to_json,
+)
 from pyrelrl.robot.maps import RobotMap, load_map
 from pyrelrl.robot.recording import (
     TRACE_DRIVERS,
@@ -69,10 +84,11 @@ class Experts:
 
 @dataclass(frozen=True)
 class Registers:
-    """``[lwr]``: the continuous mode's registers (see :func:`pyrelrl.robot.lwr.build_lwr`)."""
+    """``[lwr]``: the continuous modes' registers (see :mod:`pyrelrl.robot.lwr`)."""
 
     scale: tuple[float, ...] = LWR_SCALE
     speed_power: float = field(default=1.0, metadata={"min": 0.0})
+    bandwidth: float = field(default=BANDWIDTH_M, metadata={"min": 0.01, "omit_default": True})
 
 
 @dataclass(frozen=True)
@@ -189,10 +205,18 @@ class RobotSpec(DomainSpec):
         """:func:`evaluate_policy` as ``[evaluation]`` says (``runs`` None: each task once),
         with the teacher named ``teacher`` (:data:`pyrelrl.robot.teaching.TEACHERS`)."""
         ev: Evaluation = config.section("evaluation")
-        lwr = read_lwr(policy.folder) if policy.folder is not None else None
+        folder = policy.folder
+        lwr = read_lwr(folder) if folder is not None else None
+        tri = read_triangulation(folder) if folder is not None else None
+        if tri is not None:  # the kernel is a query parameter: --set lwr.bandwidth=... applies
+            tri.bandwidth = config.section("lwr").bandwidth
         if ev.mode == "continuous" and lwr is None:
+            raise ConfigError("the continuous mode needs the policy folder's lwr.json", folder)
+        if ev.mode == "triangulated" and tri is None:
             raise ConfigError(
-                "the continuous mode needs the policy folder's lwr.json", policy.folder
+                f"the triangulated mode needs the policy folder's {TRIANGULATION_FILE}"
+                " (pyrelrl robot registers --policy DIR writes it)",
+                folder,
             )
         robot_map = self.robot_map(config, ev.map or None)
         asked = make_teacher(teacher, robot_map)
@@ -202,6 +226,7 @@ class RobotSpec(DomainSpec):
                 robot_map,
                 ev.mode,
                 lwr=lwr,
+                triangulation=tri,
                 tasks=ev.tasks,
                 runs=runs,
                 seed=seed,
@@ -215,23 +240,27 @@ class RobotSpec(DomainSpec):
                 asked.close()
 
     def finish(self, ctx: RunContext) -> dict[str, Any]:
-        """``lwr.json`` from the run's traces (recorded again after a resume: recording is
+        """The registers from the run's traces (recorded again after a resume: recording is
         deterministic), and a copy of a map file, so that the run folder evaluates alone."""
         config = ctx.config
         demos = ctx.demonstrations
         if not isinstance(demos, RobotDemonstrations):
             demos = self.demonstrations(config, ctx.out, progress=False)
         kind = config.section("environment").kind
-        reg: Registers = config.section("lwr")
-        db = build_lwr(ctx.domain, demos.traces, kind, speed_power=reg.speed_power, scale=reg.scale)
-        atomic_write_text(ctx.out / LWR_FILE, json.dumps(lwr_to_json(db)))
+        db, tri = write_registers(ctx.domain, config, demos, ctx.out)
         rstates = {ctx.domain.rstate(kind, f.state) for f in demos.frames}
         source = find_map(config.section("environment").map, config)
         if isinstance(source, Path):
             copy = ctx.out / source.name
             if copy.name != CONFIG_FILE and source.resolve() != copy.resolve():
                 atomic_write_text(copy, source.read_text(encoding="utf-8"))
-        return {"lwr_file": LWR_FILE, "lwr_registers": len(db), "rstates_in_traces": len(rstates)}
+        return {
+            "lwr_file": LWR_FILE,
+            "lwr_registers": len(db),
+            "triangulation_file": TRIANGULATION_FILE,
+            "triangulation_registers": len(tri),
+            "rstates_in_traces": len(rstates),
+        }
 
     def add_commands(self, subparsers: Any) -> None:
         from pyrelrl.robot.cli import register
@@ -242,6 +271,21 @@ class RobotSpec(DomainSpec):
         from pyrelrl.robot.demo import run_demo
 
         return run_demo(out, seed=seed)
+
+
+def write_registers(
+    domain: Domain, config: RunConfig, demos: RobotDemonstrations, out: Path
+) -> tuple[LWRDatabase, TriangulatedRegisters]:
+    """``lwr.json`` and ``triangulation.json`` of ``demos``' traces into ``out`` (atomic)."""
+    kind = config.section("environment").kind
+    reg: Registers = config.section("lwr")
+    db = build_lwr(domain, demos.traces, kind, speed_power=reg.speed_power, scale=reg.scale)
+    tri = build_triangulation(
+        domain, demos.traces, kind, speed_power=reg.speed_power, bandwidth=reg.bandwidth
+    )
+    atomic_write_text(out / LWR_FILE, json.dumps(lwr_to_json(db)))
+    atomic_write_text(out / TRIANGULATION_FILE, json.dumps(triangulation_to_json(tri)))
+    return db, tri
 
 
 def _check(config: RunConfig) -> None:

@@ -25,7 +25,14 @@ from pyrelrl.robot.state import task_kind
 from pyrelrl.robot.traces import record_task, write_trace
 
 RELIABILITY = Path(__file__).resolve().parent / "reliability.toml"
-RUN_FILES = ("qtable.json", "learned.pl", "policy.pl", "metrics.jsonl", "lwr.json")
+RUN_FILES = (
+    "qtable.json",
+    "learned.pl",
+    "policy.pl",
+    "metrics.jsonl",
+    "lwr.json",
+    "triangulation.json",
+)
 
 
 def config(path: Path, *overrides: str):
@@ -68,7 +75,7 @@ def short_traces(small_map, folder: Path) -> Path:
     return folder
 
 
-def test_a_resumed_run_equals_the_uninterrupted_one(small_map, tmp_path: Path) -> None:
+def test_a_resumed_run_equals_the_uninterrupted_one(small_map, tmp_path: Path, cli) -> None:
     traces = short_traces(small_map, tmp_path / "traces")
     sets = ("training.episodes=3", "training.checkpoint_every=1", "seed=5")
     cfg = config(RELIABILITY, *sets, f"demonstrations.files=[{json.dumps(str(traces))}]")
@@ -87,11 +94,17 @@ def test_a_resumed_run_equals_the_uninterrupted_one(small_map, tmp_path: Path) -
     assert (tmp_path / "full" / "map1_small.toml").is_file()
     frames = summary.prepare["demonstrations"]["frames"]
     assert summary.domain_report["lwr_registers"] == frames > 40  # one register per frame
+    assert summary.domain_report["triangulation_registers"] == frames
     # Killed during its first checkpoint write: only a temporary file; --resume starts over.
     stray = tmp_path / "stray" / "checkpoints"
     stray.mkdir(parents=True)
     (stray / ".checkpoint.json.1234.tmp").write_text('{"trunc')
     run(SPEC, cfg, tmp_path / "stray", progress=False, resume=True).policy.close()
+    assert files(tmp_path / "stray") == files(tmp_path / "full")
+    # A folder without its register files gets the same ones back from its own traces.
+    (tmp_path / "stray" / "triangulation.json").unlink()
+    (tmp_path / "stray" / "lwr.json").write_text("{}")
+    assert cli(["robot", "registers", "--policy", str(tmp_path / "stray")]) == 0
     assert files(tmp_path / "stray") == files(tmp_path / "full")
 
 
@@ -147,6 +160,12 @@ def test_robot_eval_and_pyrelrl_eval_drive_the_same_runs(cli, tmp_path: Path) ->
     assert cli([*argv, *(x for s in sets for x in ("--set", s))]) == 0
     figures = json.loads(generic.read_text())
     assert {k: figures[k] for k in data} == data
+    # The chapter's continuous actions: the discrete command plus triangulated corrections.
+    tri = tmp_path / "tri.json"
+    args[args.index("continuous")] = "triangulated"
+    assert cli(["robot", "eval", *args, "--max-steps", "60", "--json", str(tri)]) == 0
+    row = json.loads(tri.read_text())["per_task"][0]
+    assert 0 < row["decisions"] == row["lwr"] + row.get("fallback", 0) and row["lwr"] > 0
 
 
 def test_policies_load_one_at_a_time() -> None:

@@ -1,4 +1,5 @@
-"""LWR registers of the continuous mode: regression, per-metre weights, the lwr.json file."""
+"""Registers of the continuous modes: LWR regression, per-metre weights, the lwr.json file;
+the chapter's triangulated corrections and triangulation.json."""
 
 from __future__ import annotations
 
@@ -8,11 +9,26 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pyrelrl.engine import Term
 from pyrelrl.errors import ConfigError
 from pyrelrl.learn import Domain, LWRDatabase
-from pyrelrl.robot.lwr import LWR_FEATURES, LWR_SCALE, build_lwr, lwr_key, metres_per_step, read_lwr
+from pyrelrl.robot.lwr import (
+    ANCHORS,
+    LWR_FEATURES,
+    LWR_SCALE,
+    TRIANGULATION_FILE,
+    anchors,
+    build_lwr,
+    build_triangulation,
+    lwr_key,
+    metres_per_step,
+    read_lwr,
+    read_triangulation,
+    triangulation_to_json,
+)
 from pyrelrl.robot.recording import trace_states
 from pyrelrl.robot.traces import record_task
+from pyrelrl.robot.world import DISCRETE_COMMANDS
 
 
 def test_lwr_command_on_hand_made_registers() -> None:
@@ -96,3 +112,59 @@ def test_registers_of_old_lwr_features_are_refused(tmp_path: Path) -> None:
     (tmp_path / "lwr.json").write_text(json.dumps({"scale": [1.0] * 6, "registers": []}))
     with pytest.raises(ConfigError, match="6 scales"):
         read_lwr(tmp_path)
+
+
+def test_anchors_are_the_goal_and_the_nearest_landmark_of_each_type() -> None:
+    term = Term(
+        "robot",
+        "in_corridor",
+        Term("goal", 0.0, 2.0),
+        Term("route", 0.0, 0.6),
+        "none",
+        Term("free", 3.0, 1.0, 1.0),
+        [Term("door", 0.0, 3.0), Term("door", 90.0, 1.0)],
+        [],
+        [Term("corner", 180.0, 1.5)],
+        [],
+    )
+    a = anchors(term)
+    assert ANCHORS == ("goal", "door", "wall", "corner", "obstacle")
+    assert a[0] == pytest.approx([2.0, 0.0])
+    assert a[1] == pytest.approx([0.0, 1.0], abs=1e-12)  # the nearer door, to the left
+    assert np.isnan(a[2]).all() and np.isnan(a[4]).all()
+    assert a[3] == pytest.approx([-1.5, 0.0], abs=1e-12)
+
+
+def test_triangulation_registers_hold_what_the_expert_added(domain: Domain, map1, tmp_path) -> None:
+    trace, _ = record_task(map1, 2, "planner", seed=0, max_steps=50)
+    states = trace_states(trace, map1, trace.driver)
+    db = build_triangulation(domain, [states], "navigate")
+    assert len(db) == len(trace.steps)
+    # Each register: the expert's command minus its discrete action's command.
+    st, term = trace.steps[10], states.terms[10]
+    rs = domain.rstate("navigate", term)
+    base = DISCRETE_COMMANDS[st.action]
+    corr = [
+        c
+        for a, c in zip(db._a[rs], db._c[rs], strict=True)
+        if np.allclose(a, anchors(term), equal_nan=True)
+    ]
+    assert corr and corr[0] == pytest.approx([st.v - base[0], st.omega - base[1]])
+    # At a register's own place its correction dominates; the file keeps the same answers.
+    (tmp_path / TRIANGULATION_FILE).write_text(json.dumps(triangulation_to_json(db)))
+    back = read_triangulation(tmp_path)
+    assert back is not None and len(back) == len(db)
+    got = back.correction(rs, anchors(term))
+    assert got == pytest.approx(db.correction(rs, anchors(term)), abs=1e-5)
+
+
+def test_bad_triangulation_files_name_the_file(tmp_path: Path) -> None:
+    assert read_triangulation(tmp_path) is None
+    path = tmp_path / TRIANGULATION_FILE
+    path.write_text(json.dumps({"anchors": ["goal"], "bandwidth": 1.0, "registers": []}))
+    with pytest.raises(ConfigError, match="train the policy again") as e:
+        read_triangulation(tmp_path)
+    assert str(path) in str(e.value)
+    path.write_text('{"anchors": ')
+    with pytest.raises(ConfigError, match="bad triangulation register file"):
+        read_triangulation(tmp_path)
