@@ -4,7 +4,17 @@ Writes ``benchmarks/results/krk.json`` (learning curves, episodes to 90% mate ra
 transfer table 5..12, bridge cost per step) and ``benchmarks/results/krk_curves.png``.
 
     scripts/run python benchmarks/krk.py [--episodes 3000] [--flat-episodes 200000] [--workers 2]
-        [--backend processes|ray] [--address ADDR]
+        [--backend processes|ray] [--address ADDR] [--set KEY=VALUE ...] [--out JSON]
+
+``--config`` trains from another configuration than ``domains/krk/train.toml`` and ``--set``
+overrides one of its keys for every seed, e.g. the pipeline with no oracle in the learner (Q
+seeded from the traced games' returns instead of the tablebase):
+
+    scripts/run python benchmarks/krk.py --flat-episodes 0 \
+        --config domains/krk/train_no_oracle.toml \
+        --out benchmarks/results/krk_no_oracle.json --policy-dir runs/krk_no_oracle
+
+The curves' PNG is named after ``--out`` (``krk.json`` -> ``krk_curves.png``).
 
 Every seed trains through the pipeline from ``domains/krk/train.toml`` (the shipped policy's
 configuration) with the episodes, expert games and periodic evaluation given here. Ten
@@ -45,7 +55,7 @@ from pyrelrl.krk.relational import KIND, position_term  # noqa: E402
 from pyrelrl.krk.spec import SPEC  # noqa: E402
 from pyrelrl.krk.tablebase import Tablebase  # noqa: E402
 from pyrelrl.learn import Policy, episode_seed  # noqa: E402
-from pyrelrl.learn.config import load_config  # noqa: E402
+from pyrelrl.learn.config import load_config, parse_override  # noqa: E402
 from pyrelrl.learn.export import relocated  # noqa: E402
 from pyrelrl.learn.pipeline import run  # noqa: E402
 
@@ -152,6 +162,7 @@ def transfer_table(
 
 
 def train_and_transfer(
+    config_path: Path,
     overrides: Overrides,
     policy_dir: Path,
     positions: int,
@@ -159,13 +170,10 @@ def train_and_transfer(
     check_positions: str | int = "all",
     sizes: Sequence[int] = SIZES,
 ) -> dict[str, Any]:
-    """One training seed through the pipeline, from ``domains/krk/train.toml`` with
-    ``overrides``, into ``policy_dir``: its report, the greedy curve of its periodic
-    evaluations, its figures on the 8x8 positions ``check_positions`` and its transfer
-    table."""
-    path = SPEC.default_config()
-    assert path is not None
-    config = load_config(path, lambda _n: SPEC.schema(), overrides)
+    """One training seed through the pipeline, from ``config_path`` with ``overrides``, into
+    ``policy_dir``: its report, the greedy curve of its periodic evaluations, its figures on
+    the 8x8 positions ``check_positions`` and its transfer table."""
+    config = load_config(config_path, lambda _n: SPEC.schema(), overrides)
     tb8 = Tablebase.load_or_build(8)
     summary = run(SPEC, config, policy_dir, progress=False)
     assert summary.policy is not None
@@ -201,15 +209,16 @@ def train_and_transfer(
 
 
 def seed_trial(trial: dict[str, Any]) -> dict[str, Any]:
-    """A sweep trial: :func:`train_and_transfer` of one seed (``trial["overrides"]`` as
-    [key, value] pairs, ``"positions"``, ``"eval_seed"``, ``"check_positions"``,
-    ``"sizes"``) into a temporary folder on the worker's disk. The result adds the run
+    """A sweep trial: :func:`train_and_transfer` of one seed (``trial["config"]``,
+    ``trial["overrides"]`` as [key, value] pairs, ``"positions"``, ``"eval_seed"``,
+    ``"check_positions"``, ``"sizes"``) into a temporary folder on the worker's disk. The result adds the run
     folder's text files and where they were (``files``, ``origin``: see
     :func:`write_policy`), so the driver needs no disk shared with the worker."""
     overrides: Overrides = [(tuple(key), value) for key, value in trial["overrides"]]
     with tempfile.TemporaryDirectory(prefix="pyrelrl-krk-seed-") as tmp:
         folder = Path(tmp)
         result = train_and_transfer(
+            Path(trial["config"]),
             overrides,
             folder,
             trial["positions"],
@@ -258,6 +267,7 @@ def train_seeds(
 
 
 def seed_trials(
+    config_path: Path,
     seeds: list[int],
     base: Overrides,
     eval_every: int,
@@ -270,6 +280,7 @@ def seed_trials(
     return [
         {
             "id": f"seed{x}",
+            "config": str(config_path.resolve()),
             "overrides": [
                 [list(key), value]
                 for key, value in [
@@ -292,6 +303,11 @@ def select_on_8x8(runs: dict[str, dict[str, Any]]) -> str | None:
     that mate in every won 8x8 position, the lowest mean moves ratio (ties: the lower seed)."""
     full = [s for s, r in runs.items() if r["all_8x8"]["mate_rate"] == 1.0]
     return min(full, key=lambda s: (runs[s]["all_8x8"]["mean_moves_ratio"], int(s)), default=None)
+
+
+def curves_png(out: Path) -> Path:
+    """The curves' PNG beside the JSON ``out``: ``krk.json`` -> ``krk_curves.png``."""
+    return out.with_name(f"{out.stem}_curves.png")
 
 
 def main() -> None:
@@ -337,6 +353,20 @@ def main() -> None:
         help="the 8x8 positions each seed is played from to choose one: 'all' (default, every "
         "won position) or a sample size (a quick run)",
     )
+    ap.add_argument(
+        "--config",
+        type=Path,
+        default=SPEC.default_config(),
+        help="training configuration (default: domains/krk/train.toml)",
+    )
+    ap.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override one key of train.toml for every seed (TOML value, repeatable)",
+    )
     ap.add_argument("--out", type=Path, default=RESULTS / "krk.json")
     ap.add_argument("--policy-dir", type=Path, default=RESULTS / "krk_policy")
     ap.add_argument("--plot-only", action="store_true", help="redraw the PNG from --out")
@@ -354,7 +384,7 @@ def main() -> None:
     if args.plot_only:
         old = json.loads(args.out.read_text())
         plot(
-            args.out.with_name("krk_curves.png"),
+            curves_png(args.out),
             old["relational_curve"],
             old["flat_curve"],
             old["episodes_to_90"]["relational_trace_games"],
@@ -366,13 +396,14 @@ def main() -> None:
         (("training", "episodes"), args.episodes),
         (("demonstrations", "games"), args.trace_games),
         (("training", "eval_episodes"), args.eval_positions),
+        *(parse_override(text) for text in args.sets),
     ]
     extras = [int(x) for x in args.extra_seeds.split(",") if x.strip()]
     transfer_seed = args.seed + 11 if args.transfer_seed is None else args.transfer_seed
     seeds = [args.seed, *extras]
     check: str | int = "all" if args.check_positions == "all" else int(args.check_positions)
     trials = seed_trials(
-        seeds, base, args.eval_every, args.transfer_positions, transfer_seed, check
+        args.config, seeds, base, args.eval_every, args.transfer_positions, transfer_seed, check
     )
     folders = [args.policy_dir, *(args.policy_dir / f"seed{x}" for x in extras)]
     if args.backend == "ray" and args.address is None:
@@ -405,6 +436,11 @@ def main() -> None:
     flat90 = first_reaching(flat, 0.9)
     result = {
         "config": rep["config"],
+        "config_file": str(args.config.resolve().relative_to(ROOT))
+        if args.config.resolve().is_relative_to(ROOT)
+        else str(args.config),
+        "sets": args.sets,
+        "oracle_in_learner": bool(rep["prepare"].get("seeding", {}).get("oracle", False)),
         "clone": rep["prepare"]["cloning"],
         "r_states_in_q": main_run["r_states_in_q"],
         "train_seconds": rep["training"]["seconds"],
@@ -454,7 +490,7 @@ def main() -> None:
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(args.out, json.dumps(result, indent=1))
-    plot(args.out.with_name("krk_curves.png"), rel_curve, flat, args.trace_games)
+    plot(curves_png(args.out), rel_curve, flat, args.trace_games)
     print(json.dumps(result["episodes_to_90"], indent=1))
 
 

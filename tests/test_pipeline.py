@@ -71,6 +71,25 @@ def test_resume_under_another_configuration_is_refused_naming_the_keys(prolog, t
     run(SPEC, same, out, prolog=prolog, progress=False, resume=True).policy.close()
 
 
+def test_a_finished_run_carries_on_to_more_episodes(prolog, tmp_path):
+    whole, short = tmp_path / "whole", tmp_path / "short"
+    run(SPEC, config(), whole, prolog=prolog, progress=False).policy.close()
+    run(SPEC, config("training.episodes=150"), short, prolog=prolog, progress=False).policy.close()
+    # Constant alpha and epsilon: 150 episodes then 150 more are the 300-episode run.
+    summary = run(SPEC, config(), short, prolog=prolog, progress=False, resume=True)
+    summary.policy.close()
+    assert summary.training["resumed_from"] == 150
+    assert files(short) == files(whole)
+    # Fewer episodes than were trained, or a schedule that depends on the episode count: no.
+    with pytest.raises(CheckpointError, match=r"differing keys: training.episodes"):
+        run(SPEC, config("training.episodes=100"), short, prolog=prolog, resume=True)
+    decaying = config("learning.alpha_power=1")
+    run(SPEC, decaying, tmp_path / "decay", prolog=prolog, progress=False).policy.close()
+    longer = config("learning.alpha_power=1", "training.episodes=400")
+    with pytest.raises(CheckpointError, match=r"differing keys: training.episodes"):
+        run(SPEC, longer, tmp_path / "decay", prolog=prolog, progress=False, resume=True)
+
+
 def test_python_and_prolog_make_the_same_greedy_choice(prolog, tmp_path):
     out = tmp_path / "run"
     run(SPEC, config(), out, prolog=prolog, progress=False).policy.close()

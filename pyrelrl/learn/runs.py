@@ -13,6 +13,11 @@
 A resume continues the newest intact checkpoint, but only of the same configuration: a
 checkpoint written under another one is refused with the keys that differ. Rows that episodes
 after that checkpoint had appended are dropped, so the files always describe one run.
+
+One difference is accepted: more ``training.episodes`` (a finished run carried on, e.g. the
+chapter's curves taken past 1,500 flights) when the learning schedule does not depend on the
+episode count (``alpha_power`` and ``epsilon_power`` 0: constant alpha and epsilon), so that
+the longer run is exactly the run configured so from the start.
 """
 
 from __future__ import annotations
@@ -110,12 +115,25 @@ class RunFolder:
             )
         if state.get("config_sha256") != self.config.digest():
             keys = sorted(_diff(_hashed(stored), _hashed(self.config.to_table()), ()))
+            if self._extends(state, keys):
+                return
             raise CheckpointError(
                 "the checkpoint was written under another configuration (differing keys: "
                 + ", ".join(keys or ["?"])
                 + "); resume with the same configuration or train into a new folder",
                 self.checkpoints,
             )
+
+    def _extends(self, state: dict[str, Any], keys: list[str]) -> bool:
+        """Whether the differing ``keys`` only carry the run on (module docstring)."""
+        assert self.config is not None
+        lc = self.config.learning
+        return (
+            keys == ["training.episodes"]
+            and lc.alpha_power == 0
+            and lc.epsilon_power == 0
+            and self.config.training.episodes >= int(state["episode"])
+        )
 
     def _truncate(self, name: str, keep: Any) -> None:
         path = self.folder / name

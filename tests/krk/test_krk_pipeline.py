@@ -44,6 +44,11 @@ def test_the_default_configuration_is_the_shipped_policys():
     shipped = SPEC.default_policy()
     assert shipped is not None
     assert config(shipped / "config.toml").digest() == cfg.digest()
+    # train_no_oracle.toml: the same pipeline with [seeding] from the traced games' returns.
+    free = config(SPEC.default_config().with_name("train_no_oracle.toml"))
+    assert free.seeding.strategy == "returns"
+    differ = {k.split(".")[0] for k in free.differences(cfg)}
+    assert differ == {"seed", "seeding"}, differ
 
 
 def test_configuration_errors_name_the_file_and_line(tmp_path):

@@ -15,6 +15,7 @@ import pytest
 from pyrelrl.learn import Policy
 
 ROOT = Path(__file__).resolve().parents[2]
+NO_ORACLE = ROOT / "domains" / "krk" / "train_no_oracle.toml"
 
 
 @pytest.fixture(scope="module")
@@ -23,14 +24,15 @@ def krk() -> ModuleType:
 
 
 def _trials(krk: ModuleType) -> list[dict[str, Any]]:
-    """Seeds 0 and 1: a few expert games and episodes, small samples, boards 5 and 8."""
+    """Seeds 0 and 1 of the no-oracle configuration: a few expert games and episodes, small
+    samples, boards 5 and 8."""
     base = [
         (("training", "episodes"), 2),
         (("demonstrations", "games"), 2),
         (("training", "eval_episodes"), 2),
     ]
     trials: list[dict[str, Any]] = krk.seed_trials(
-        [0, 1], base, 1, positions=2, eval_seed=11, check_positions=3, sizes=(5, 8)
+        NO_ORACLE, [0, 1], base, 1, positions=2, eval_seed=11, check_positions=3, sizes=(5, 8)
     )
     return trials
 
@@ -70,6 +72,8 @@ def test_seeds_on_processes_write_loadable_policy_folders(by_processes: Any) -> 
         with Policy.load(folder) as policy:
             assert len(policy.tables["krk"]) > 0
     assert (folders[0] / "seed1" / "qtable.json").is_file()
+    meta = json.loads((folders[0] / "policy.json").read_text())
+    assert meta["name"] == "no_oracle" and meta["oracle_in_learner"] is False
 
 
 def test_seeds_on_ray_equal_the_processes_backend(
