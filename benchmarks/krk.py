@@ -211,8 +211,8 @@ def train_and_transfer(
 def seed_trial(trial: dict[str, Any]) -> dict[str, Any]:
     """A sweep trial: :func:`train_and_transfer` of one seed (``trial["config"]``,
     ``trial["overrides"]`` as [key, value] pairs, ``"positions"``, ``"eval_seed"``,
-    ``"check_positions"``, ``"sizes"``) into a temporary folder on the worker's disk. The result adds the run
-    folder's text files and where they were (``files``, ``origin``: see
+    ``"check_positions"``, ``"sizes"``) into a temporary folder on the worker's disk. The
+    result adds the run folder's text files and where they were (``files``, ``origin``: see
     :func:`write_policy`), so the driver needs no disk shared with the worker."""
     overrides: Overrides = [(tuple(key), value) for key, value in trial["overrides"]]
     with tempfile.TemporaryDirectory(prefix="pyrelrl-krk-seed-") as tmp:

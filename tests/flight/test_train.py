@@ -88,6 +88,11 @@ def test_shipped_configs_are_valid() -> None:
         "learning.decisions",
         "rewards.step",
     }, deviations
+    onward = configs["exp1_rspace_continue"].differences(configs["exp1_rspace"])
+    assert set(onward) - {"name", "description"} == {
+        "r_actions.exploration_decisions",
+        "training.no_action",
+    }, onward
     default = load(SPEC.default_config())
     assert default.training.episodes == 600 and default.section("environment").rules == "compact"
 
