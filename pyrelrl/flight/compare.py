@@ -4,6 +4,9 @@ Each run folder written by ``pyrelrl flight train`` holds ``curves.json`` (per b
 flights) and ``policy.json`` (the run's name, its final r-action counts). Blocks can differ in size
 between runs, so the figures plot the *share* of a block's flights that passed every goal
 within 100 ft on that controller's axis (the chapter plots counts per 500 flights).
+
+Runs of the same experiment (training seeds of one configuration) are one curve: the mean
+over the seeds with a band from the worst to the best seed, at the blocks every seed has.
 """
 
 from __future__ import annotations
@@ -45,6 +48,7 @@ def load_run(folder: str | Path) -> dict[str, Any]:
     return {
         "folder": str(folder),
         "experiment": meta.get("name", folder.name),
+        "seed": meta.get("seed"),
         "description": meta.get("description", ""),
         "flights": curves.get("flights", 0),
         "r_actions": meta.get("r_actions", {}),
@@ -75,6 +79,31 @@ def summary_table(runs: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def seed_groups(runs: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Runs grouped by experiment, in first-seen order: their seeds and, at each block end
+    that every seed has, the mean, worst and best over the seeds of both axes."""
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for r in runs:
+        groups.setdefault(r["experiment"], []).append(r)
+    out = []
+    for name, members in groups.items():
+        ends = sorted(set.intersection(*({b["last"] for b in r["blocks"]} for r in members)))
+        blocks = []
+        for end in ends:
+            at = [next(b for b in r["blocks"] if b["last"] == end) for r in members]
+            row: dict[str, Any] = {"last": end}
+            for key in ("aileron", "elevation", "within_100ft"):
+                vals = [b[key] for b in at]
+                row[key] = {
+                    "mean": round(sum(vals) / len(vals), 2),
+                    "min": min(vals),
+                    "max": max(vals),
+                }
+            blocks.append(row)
+        out.append({"experiment": name, "seeds": [r["seed"] for r in members], "blocks": blocks})
+    return out
+
+
 def plot_comparison(runs: list[dict[str, Any]], path: str | Path, title: str = "") -> bool:
     """Two panels as Figures 4 and 5; False (and no file) when matplotlib is missing."""
     try:
@@ -89,9 +118,15 @@ def plot_comparison(runs: list[dict[str, Any]], path: str | Path, title: str = "
         (axes[0], "aileron", "Figure 4: aileron (lateral within 100 ft at every goal)"),
         (axes[1], "elevation", "Figure 5: elevation (vertical within 100 ft at every goal)"),
     ):
-        for r in runs:
-            x = [b["last"] for b in r["blocks"]]
-            ax.plot(x, [b[key] for b in r["blocks"]], "o-", label=r["experiment"], ms=3)
+        for g in seed_groups(runs):
+            x = [b["last"] for b in g["blocks"]]
+            n = len(g["seeds"])
+            label = g["experiment"] + (f" (mean of {n} seeds, band worst-best)" if n > 1 else "")
+            (line,) = ax.plot(x, [b[key]["mean"] for b in g["blocks"]], "o-", label=label, ms=3)
+            if n > 1:
+                lo = [b[key]["min"] for b in g["blocks"]]
+                hi = [b[key]["max"] for b in g["blocks"]]
+                ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2, lw=0)
         ax.set_title(label, fontsize=9)
         ax.set_xlabel("flights")
         ax.grid(alpha=0.3)
@@ -112,7 +147,7 @@ def compare(folders: list[str | Path], out: str | Path) -> dict[str, Any]:
     runs = [load_run(f) for f in folders]
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    result: dict[str, Any] = {"runs": runs}
+    result: dict[str, Any] = {"runs": runs, "groups": seed_groups(runs)}
     atomic_write_text(out.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
     atomic_write_text(out.with_suffix(".md"), summary_table(runs) + "\n")
     result["png"] = (

@@ -12,14 +12,14 @@ from pyrelrl.flight.compare import compare, load_run
 from pyrelrl.flight.curves import learning_curves
 
 
-def _run(folder: Path, name: str, passed: list[bool]) -> Path:
+def _run(folder: Path, name: str, passed: list[bool], seed: int = 0) -> Path:
     history = [
         {"w100": 1.0 if p else 0.5, "w200": 1.0, "all_lat100": p, "all_vert100": False, "steps": 10}
         for p in passed
     ]
     folder.mkdir()
     (folder / "curves.json").write_text(json.dumps(learning_curves(history, 2)))
-    meta = {"name": name, "r_actions": {"al_c": 3, "el_c": 4}, "training": {}}
+    meta = {"name": name, "seed": seed, "r_actions": {"al_c": 3, "el_c": 4}, "training": {}}
     (folder / "policy.json").write_text(json.dumps(meta))
     return folder
 
@@ -41,6 +41,19 @@ def test_compare_writes_shares_per_block(tmp_path: Path) -> None:
     )
     if result["png"]:
         assert (tmp_path / "out" / "fig.png").stat().st_size > 0
+
+
+def test_seeds_of_one_experiment_are_one_curve_with_a_band(tmp_path: Path) -> None:
+    a = _run(tmp_path / "a", "exp1", [True, False, True, True], seed=0)
+    b = _run(tmp_path / "b", "exp1", [False, False, True, False, True, True], seed=1)
+    c = _run(tmp_path / "c", "exp4", [False, False], seed=0)
+    result = compare([a, b, c], tmp_path / "fig")
+    one, four = result["groups"]
+    assert one["experiment"] == "exp1" and one["seeds"] == [0, 1] and four["seeds"] == [0]
+    # Blocks end at flights 2 and 4 in both seeds (b's third block is b's alone).
+    assert [x["last"] for x in one["blocks"]] == [2, 4]
+    assert one["blocks"][0]["aileron"] == {"mean": 25.0, "min": 0.0, "max": 50.0}
+    assert one["blocks"][1]["aileron"] == {"mean": 75.0, "min": 50.0, "max": 100.0}
 
 
 def test_unfinished_or_corrupt_run_is_named(tmp_path: Path) -> None:
