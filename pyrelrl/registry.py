@@ -112,6 +112,12 @@ class DomainSpec:
         """The environment of a run (its ``kinds`` are the kinds the run learns)."""
         raise NotImplementedError(f"domain {self.name} has no environment")
 
+    def exploration_env(self, config: RunConfig) -> RelationalEnv:
+        """The environment of the exploratory episodes (``[r_actions] exploration``): by
+        default the run's own; a domain may explore other tasks, since exploration is there
+        to meet the r-states of situations the traces did not show."""
+        return self.make_env(config)
+
     def demonstrations(self, config: RunConfig, out: Path, *, progress: bool) -> Demonstrations:
         """The experts' traces for cloning and seeding (recorded into ``out`` if new)."""
         raise ConfigError(

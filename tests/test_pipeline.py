@@ -128,14 +128,22 @@ def test_exploration_holds_its_choices_when_configured(
 
     def recording(*args, **kwargs):
         seen.append(tuple(kwargs["held"]))
+        assert args[0] is envs[-1]  # the spec's exploration environment
         return real(*args, **kwargs)
 
+    envs = []
+
+    def exploration_env(config):
+        envs.append(SPEC.make_env(config))
+        return envs[-1]
+
     monkeypatch.setattr(pipeline, "explore", recording)
+    monkeypatch.setattr(SPEC, "exploration_env", exploration_env)
     cfg = config(
         "r_actions.exploration=true",
         f'r_actions.exploration_decisions="{decisions}"',
         "training.episodes=0",
     )
     run(SPEC, cfg, tmp_path / "run", prolog=prolog, progress=False).policy.close()
-    assert seen == [held]
+    assert seen == [held] and len(envs) == 1
     assert ("exploration_decisions" in (tmp_path / "run" / "config.toml").read_text()) == bool(held)

@@ -4,7 +4,8 @@
 ::
 
     [environment]      rules = "chapter" | "extended" | "compact", mission (a shipped stem or
-                       a .toml path relative to the config file), turbulence 0..10, aircraft
+                       a .toml path relative to the config file), turbulence 0..10, aircraft,
+                       exploration_mission (the exploratory flights' own; "" = mission)
     [rewards]          goal, step, crash, tolerance_ft, per_axis, shaping (see env.Rewards)
     [demonstrations]   pilots, turbulence, seed, files (recorded traces), teacher (the
                        scripted pilot of exploration and of [training] teacher = true)
@@ -54,6 +55,9 @@ class Environment:
         default=ELEVATOR_GAIN, metadata={"min": 0.05, "max": 2.0, "omit_default": True}
     )
     """Elevator command per unit of stick Y away from trim (pyrelrl/flight/sim.py)."""
+    exploration_mission: str = field(default="", metadata={"omit_default": True})
+    """The mission of the exploratory flights ("" = ``mission``), named as ``mission`` is:
+    the chapter explores to meet the r-states of other manoeuvres than its traces'."""
 
     def sim(self) -> FlightSim:
         """A simulator with this section's aircraft, control rate and stick scaling."""
@@ -141,26 +145,36 @@ def _source(config: RunConfig) -> Source:
     return Source(config.path, Locator(text))
 
 
-def mission_file(config: RunConfig, folder: Path | None = None) -> Path | None:
-    """The mission's file when it is given as a path (None for a shipped stem): relative to
-    the config file, else the copy in ``folder`` (a policy folder, see :data:`MISSION_COPY`)."""
-    ref = environment(config).mission
+def mission_file(
+    config: RunConfig, folder: Path | None = None, key: str = "mission"
+) -> Path | None:
+    """The file of the mission ``[environment] key`` names when it is a path (None for a
+    shipped stem): relative to the config file, else the copy in ``folder`` (a policy folder,
+    see :data:`MISSION_COPY`)."""
+    ref = getattr(environment(config), key)
     if not ref.endswith(".toml"):
         return None
     path = config.resolve(ref)
     if not path.is_file() and folder is not None and (folder / MISSION_COPY).is_file():
         path = folder / MISSION_COPY
     if not path.is_file():
-        raise _source(config).error(f"mission file not found: {path}", ("environment", "mission"))
+        raise _source(config).error(f"mission file not found: {path}", ("environment", key))
     return path
 
 
-def mission_of(config: RunConfig, folder: Path | None = None) -> Mission:
-    """The configured mission (see :func:`mission_file`)."""
-    path = mission_file(config, folder)
+def mission_of(config: RunConfig, folder: Path | None = None, key: str = "mission") -> Mission:
+    """The mission ``[environment] key`` names (see :func:`mission_file`)."""
+    path = mission_file(config, folder, key)
     if path is None:
         try:
-            return builtin_mission(environment(config).mission)
+            return builtin_mission(getattr(environment(config), key))
         except ConfigError as e:
-            raise _source(config).error(e.message, ("environment", "mission")) from None
+            raise _source(config).error(e.message, ("environment", key)) from None
     return load_mission(path)
+
+
+def exploration_mission_of(config: RunConfig) -> Mission:
+    """The exploratory flights' mission: ``exploration_mission``, else the run's own."""
+    if not environment(config).exploration_mission:
+        return mission_of(config)
+    return mission_of(config, key="exploration_mission")

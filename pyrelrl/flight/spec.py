@@ -21,12 +21,14 @@ from pyrelrl.flight import demonstrations as demos
 from pyrelrl.flight.curves import learning_curves, plot_curves
 from pyrelrl.flight.env import FlightEnv
 from pyrelrl.flight.evaluation import evaluate
+from pyrelrl.flight.mission import Mission
 from pyrelrl.flight.sections import (
     MISSION_COPY,
     SECTIONS,
     check,
     environment,
     experts,
+    exploration_mission_of,
     kinds_of,
     mission_file,
     mission_of,
@@ -72,14 +74,11 @@ class FlightSpec(DomainSpec):
 
     def make_env(self, config: RunConfig) -> FlightEnv:
         check(config)
-        env = environment(config)
-        return FlightEnv(
-            mission_of(config),
-            kinds_of(config),
-            turbulence=env.turbulence,
-            rewards=rewards(config),
-            sim=env.sim(),
-        )
+        return _flight_env(config, mission_of(config))
+
+    def exploration_env(self, config: RunConfig) -> FlightEnv:
+        check(config)
+        return _flight_env(config, exploration_mission_of(config))
 
     def demonstrations(self, config: RunConfig, out: Path, *, progress: bool) -> Demonstrations:
         ex = experts(config)
@@ -154,6 +153,13 @@ class FlightSpec(DomainSpec):
         from pyrelrl.flight.tables import demo_tables
 
         return demo_tables(out, seed=seed)
+
+
+def _flight_env(config: RunConfig, mission: Mission) -> FlightEnv:
+    env = environment(config)
+    return FlightEnv(
+        mission, kinds_of(config), turbulence=env.turbulence, rewards=rewards(config), sim=env.sim()
+    )
 
 
 SPEC = FlightSpec()

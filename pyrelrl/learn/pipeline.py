@@ -106,7 +106,7 @@ def prepare(
     elif ra.source == "all":
         report["all_r_actions"] = {k: domain.all_r_actions(k) for k in kinds}
     if ra.exploration:
-        env = spec.make_env(config)
+        env = spec.exploration_env(config)
         teacher = spec.teacher(env, config)
         if teacher is None:
             raise ConfigError(f"r_actions.exploration needs a teacher; {spec.name} has none")

@@ -159,6 +159,22 @@ def test_unreadable_configs_are_named(cfg_dir: Path) -> None:
         SPEC.make_env(load(missing))
 
 
+def test_exploratory_flights_may_fly_another_mission(cfg_dir: Path) -> None:
+    config = load(write(cfg_dir, config_text()))
+    assert SPEC.exploration_env(config).mission.name == SPEC.make_env(config).mission.name
+    other = load(
+        write(cfg_dir, config_text()), (("environment", "exploration_mission"), "eight_goals")
+    )
+    assert SPEC.exploration_env(other).mission.name == "eight-goals"
+    assert SPEC.make_env(other).mission.name == "short"  # training and evaluation: unchanged
+    assert "exploration_mission" not in config.to_toml()  # omitted at its default
+    text = config_text(("[environment]\n", '[environment]\nexploration_mission = "nowhere"\n'))
+    bad = write(cfg_dir, text)
+    line = text.splitlines().index('exploration_mission = "nowhere"') + 1
+    with pytest.raises(ConfigError, match=f"{bad}:{line}: no shipped mission 'nowhere'"):
+        SPEC.exploration_env(load(bad))
+
+
 def test_train_resume_equals_uninterrupted_and_eval(cfg_dir: Path) -> None:
     config = load(write(cfg_dir, config_text()))
     straight = run(SPEC, config, cfg_dir / "straight", progress=False)
