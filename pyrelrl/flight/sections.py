@@ -8,7 +8,8 @@
                        exploration_mission (the exploratory flights' own; "" = mission)
     [rewards]          goal, step, crash, tolerance_ft, per_axis, shaping (see env.Rewards)
     [demonstrations]   pilots, turbulence, seed, files (recorded traces), teacher (the
-                       scripted pilot of exploration and of [training] teacher = true)
+                       scripted pilot of exploration and of [training] teacher = true),
+                       teacher_intervenes
     [curves]           block: flights per learning-curve block (curves.json / curves.png)
 
 ``[rewards] crash`` is the reward of a crash; ``[training] no_action_reward`` that of a
@@ -80,6 +81,9 @@ class Experts:
     files: tuple[str, ...] = ()
     """Recorded traces (``pyrelrl flight record``), relative to the config file."""
     teacher: str = field(default="pid", metadata={"choices": PILOT_NAMES})
+    teacher_intervenes: bool = field(default=False, metadata={"omit_default": True})
+    """The teacher also acts (and its action is induced) where none of the applicable
+    r-actions moves the stick as it would, not only where none applies."""
 
 
 @dataclass(frozen=True)

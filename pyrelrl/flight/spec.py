@@ -95,7 +95,8 @@ class FlightSpec(DomainSpec):
         return demos.demonstrations(traces, kinds_of(config), rewards(config))
 
     def teacher(self, env: Any, config: RunConfig) -> ScriptedTeacher:
-        return ScriptedTeacher(env, experts(config).teacher)
+        ex = experts(config)
+        return ScriptedTeacher(env, ex.teacher, intervenes=ex.teacher_intervenes)
 
     def sample_states(self, kind: str, n: int, seed: int) -> list[Term]:
         """``n`` state terms of ``kind`` from a scripted flight of the 8-goal mission at

@@ -22,11 +22,17 @@ class ScriptedTeacher:
     """An expert pilot that answers when no r-action applies (exploration mode).
 
     The pilot is run on every step (so its integrator stays current); its stick is only
-    returned as advice where the learned r-actions leave a controller without choice.
+    returned as advice where the learned r-actions leave a controller without choice, or,
+    with ``intervenes``, also where none of the applicable r-actions moves the stick as the
+    pilot would: the chapter's user "was able to perform a different action in any state if
+    he/she wished, even if there were some applicable r-actions".
     """
 
-    def __init__(self, env: FlightEnv, pilot: str | Controller = "pid") -> None:
+    def __init__(
+        self, env: FlightEnv, pilot: str | Controller = "pid", *, intervenes: bool = False
+    ) -> None:
         self.env = env
+        self.intervenes = intervenes
         self.pilot = make_pilot(pilot) if isinstance(pilot, str) else pilot
         self._key: tuple[int, int] | None = None
         self._stick = (0.0, 0.25)
@@ -47,10 +53,13 @@ class ScriptedTeacher:
         self, kind: str, state: Any, rstate: Any, applicable: Mapping[int, list[Any]]
     ) -> Any | None:
         stick = self._current()
-        if applicable:
+        action = stick_action(kind, stick)
+        if applicable and not (
+            self.intervenes and all(action not in inst for inst in applicable.values())
+        ):
             return None
         self.asked += 1
-        return stick_action(kind, stick)
+        return action
 
 
 class InteractiveTeacher:

@@ -95,7 +95,7 @@ def test_trace_frames_and_transitions(short) -> None:
     assert trs[-1].done and not any(tr.done for tr in trs[:-1])
 
 
-def test_scripted_teacher_only_where_nothing_applies(short, prolog) -> None:
+def test_scripted_teacher_where_nothing_applies_or_intervening(short, prolog) -> None:
     d = Domain(rules_path(), prolog=prolog)
     env = FlightEnv(short, ("al", "el"))
     teacher = ScriptedTeacher(env, "pid")
@@ -106,6 +106,12 @@ def test_scripted_teacher_only_where_nothing_applies(short, prolog) -> None:
     agents = {k: make_agent("q", QTable(-1.0)) for k in env.kinds}
     res = run_episode(env, d, agents, np.random.default_rng(0), seed=0, teacher=teacher)
     assert res.induced["al"] >= 1 and res.induced["el"] >= 1
+    # Intervening: it acts where no applicable r-action moves the stick as it would.
+    keen = ScriptedTeacher(env, "pid", intervenes=True)
+    s, _ = env.reset(seed=0)
+    own = keen.advise("al", s, (), {})
+    assert keen.advise("al", s, (), {1: [own], 2: [t("move_stick", "zz")]}) is None
+    assert keen.advise("al", s, (), {2: [t("move_stick", "zz")]}) == own
 
 
 def test_interactive_teacher_with_scripted_stdin(short) -> None:
