@@ -247,15 +247,16 @@ def plot_paths(out: Path, all_paths: dict[tuple[str, str], dict[str, Any]]) -> l
             "expert": ("tab:green", "-"),
             "discrete": ("tab:red", "--"),
             "continuous": ("tab:blue", "-"),
+            "triangulated": ("tab:purple", ":"),
         }
         for label, (color, ls) in styles.items():
-            for k, path in enumerate(entry[label]):
+            for k, path in enumerate(entry.get(label, [])):
                 p = np.asarray(path)
                 ax.plot(p[:, 0], p[:, 1], color=color, ls=ls, lw=1, label=label if k == 0 else None)
         ax.set_aspect("equal")
         ax.set_xlim(0, m.size[0])
         ax.set_ylim(0, m.size[1])
-        ax.set_title(f"{name} {kind}: expert, discrete and continuous policies")
+        ax.set_title(f"{name} {kind}: the expert and the policy's modes")
         ax.legend(loc="upper right", fontsize=7)
         f = out / f"paths_{name}_{kind}.png"
         atomic_savefig(fig, f, dpi=80, bbox_inches="tight")

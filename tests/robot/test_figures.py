@@ -11,7 +11,7 @@ import pytest
 
 from pyrelrl.cli import main
 from pyrelrl.errors import InputError
-from pyrelrl.robot.experiments import run_experiments
+from pyrelrl.robot.experiments import plot_paths, run_experiments
 from pyrelrl.robot.figures import bar_values, read_experiments
 from pyrelrl.robot.spec import shipped_policy
 
@@ -63,3 +63,16 @@ def test_experiments_draw_the_bars(tmp_path: Path):
     assert json.loads((tmp_path / "experiments.json").read_text())["results"] == data["results"]
     values = bar_values(data, "navigate")
     assert values["path_error"]["continuous"][0] < values["path_error"]["discrete"][0]
+
+
+def test_paths_show_every_mode_evaluated(tmp_path: Path):
+    line = [[1.0, 1.0], [2.0, 1.5], [3.0, 2.0]]
+    three = {"expert": [line], "discrete": [line], "continuous": [line]}
+    four = {**three, "triangulated": [[[1.0, 1.2], [2.5, 2.5]]]}
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    (with_tri,) = plot_paths(tmp_path / "a", {("map1", "navigate"): four})
+    (without,) = plot_paths(tmp_path / "b", {("map1", "navigate"): three})
+    assert with_tri.read_bytes()[:8] == PNG == without.read_bytes()[:8]
+    # A folder without triangulation.json is drawn with the other modes only.
+    assert with_tri.read_bytes() != without.read_bytes()
