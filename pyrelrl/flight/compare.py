@@ -1,7 +1,8 @@
 """Experiments side by side: the chapter's Figures 4 (aileron) and 5 (elevation).
 
 Each run folder written by ``pyrelrl flight train`` holds ``curves.json`` (per block of
-flights) and ``policy.json`` (the run's name, its final r-action counts). Blocks can differ in size
+flights) and ``policy.json`` (the run's name, its final r-action counts; a results folder
+with ``config.toml`` instead gives the name and seed, no counts). Blocks can differ in size
 between runs, so the figures plot the *share* of a block's flights that passed every goal
 within 100 ft on that controller's axis (the chapter plots counts per 500 flights).
 
@@ -15,23 +16,22 @@ import json
 from pathlib import Path
 from typing import Any
 
+from pyrelrl.config import read_toml
 from pyrelrl.errors import ConfigError
 from pyrelrl.fileio import atomic_savefig, atomic_write_text
+from pyrelrl.learn.config import CONFIG_FILE
 
 
 def load_run(folder: str | Path) -> dict[str, Any]:
     """Name, r-action counts and learning curve of one finished training run."""
     folder = Path(folder)
-    rows: dict[str, Any] = {}
-    for name in ("curves.json", "policy.json"):
-        path = folder / name
-        if not path.is_file():
-            raise ConfigError(f"{path}: missing; is {folder} a finished `flight train` run?")
-        try:
-            rows[name] = json.loads(path.read_text(encoding="utf-8"))
-        except json.JSONDecodeError as exc:
-            raise ConfigError(f"{path}:{exc.lineno}: not valid JSON ({exc.msg})") from None
-    meta, curves = rows["policy.json"], rows["curves.json"]
+    curves = _read_json(folder, "curves.json")
+    if (folder / "policy.json").is_file() or not (folder / CONFIG_FILE).is_file():
+        meta = _read_json(folder, "policy.json")
+    else:
+        # A results folder that kept only the curves and the configuration: no counts.
+        config = read_toml(folder / CONFIG_FILE, "training config")
+        meta = {k: config[k] for k in ("name", "seed", "description") if k in config}
     blocks = []
     for b in curves.get("blocks", []):
         n = b["last"] - b["first"] + 1
@@ -57,21 +57,33 @@ def load_run(folder: str | Path) -> dict[str, Any]:
     }
 
 
+def _read_json(folder: Path, name: str) -> Any:
+    path = folder / name
+    if not path.is_file():
+        raise ConfigError(f"{path}: missing; is {folder} a finished `flight train` run?")
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as exc:
+        raise ConfigError(f"{path}:{exc.lineno}: not valid JSON ({exc.msg})") from None
+
+
 def summary_table(runs: list[dict[str, Any]]) -> str:
     """Markdown: one row per run, its r-actions and its first and last block."""
     lines = [
-        "| experiment | flights | r-actions | first block: all goals al / el %, within 100 ft % "
+        "| experiment | seed | flights | r-actions "
+        "| first block: all goals al / el %, within 100 ft % "
         "| last block: all goals al / el %, within 100 / 200 ft %, crashes |",
-        "|---|---|---|---|---|",
+        "|---|---|---|---|---|---|",
     ]
     for r in runs:
-        counts = " + ".join(f"{v} {k}" for k, v in r["r_actions"].items())
+        counts = " + ".join(f"{v} {k}" for k, v in r["r_actions"].items()) or "-"
+        seed = "-" if r["seed"] is None else r["seed"]
         if not r["blocks"]:
-            lines.append(f"| {r['experiment']} | {r['flights']} | {counts} | - | - |")
+            lines.append(f"| {r['experiment']} | {seed} | {r['flights']} | {counts} | - | - |")
             continue
         f, la = r["blocks"][0], r["blocks"][-1]
         lines.append(
-            f"| {r['experiment']} | {r['flights']} | {counts} "
+            f"| {r['experiment']} | {seed} | {r['flights']} | {counts} "
             f"| {f['aileron']:g} / {f['elevation']:g}, {f['within_100ft']:g} "
             f"| {la['aileron']:g} / {la['elevation']:g}, {la['within_100ft']:g} / "
             f"{la['within_200ft']:g}, {la['crashes']} |"
@@ -114,20 +126,20 @@ def plot_comparison(runs: list[dict[str, Any]], path: str | Path, title: str = "
     except ImportError:
         return False
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    for ax, key, label in (
+    for ax, key, heading in (
         (axes[0], "aileron", "Figure 4: aileron (lateral within 100 ft at every goal)"),
         (axes[1], "elevation", "Figure 5: elevation (vertical within 100 ft at every goal)"),
     ):
         for g in seed_groups(runs):
             x = [b["last"] for b in g["blocks"]]
             n = len(g["seeds"])
-            label = g["experiment"] + (f" (mean of {n} seeds, band worst-best)" if n > 1 else "")
-            (line,) = ax.plot(x, [b[key]["mean"] for b in g["blocks"]], "o-", label=label, ms=3)
+            name = g["experiment"] + (f" (mean of {n} seeds, band worst-best)" if n > 1 else "")
+            (line,) = ax.plot(x, [b[key]["mean"] for b in g["blocks"]], "o-", label=name, ms=3)
             if n > 1:
                 lo = [b[key]["min"] for b in g["blocks"]]
                 hi = [b[key]["max"] for b in g["blocks"]]
                 ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2, lw=0)
-        ax.set_title(label, fontsize=9)
+        ax.set_title(heading, fontsize=9)
         ax.set_xlabel("flights")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("% of a block's flights passing every goal")

@@ -35,7 +35,7 @@ def test_compare_writes_shares_per_block(tmp_path: Path) -> None:
     assert [x["last"] for x in second["blocks"]] == [2, 3]
     assert [x["elevation"] for x in second["blocks"]] == [0.0, 0.0]
     md = (tmp_path / "out" / "fig.md").read_text()
-    assert "| exp1 | 4 | 3 al_c + 4 el_c |" in md
+    assert "| exp1 | 0 | 4 | 3 al_c + 4 el_c |" in md
     assert (
         json.loads((tmp_path / "out" / "fig.json").read_text())["runs"][1]["experiment"] == "exp4"
     )
@@ -63,3 +63,12 @@ def test_unfinished_or_corrupt_run_is_named(tmp_path: Path) -> None:
     (run / "policy.json").write_text('{"name":\n  oops}')
     with pytest.raises(ConfigError, match=r"policy\.json:2: not valid JSON"):
         load_run(run)
+
+
+def test_results_folder_with_config_instead_of_policy(tmp_path: Path) -> None:
+    run = _run(tmp_path / "r", "ignored", [True, True], seed=0)
+    (run / "policy.json").unlink()
+    (run / "config.toml").write_text('domain = "flight"\nname = "exp1_x"\nseed = 3\n')
+    row = load_run(run)
+    assert (row["experiment"], row["seed"], row["r_actions"]) == ("exp1_x", 3, {})
+    assert [b["aileron"] for b in row["blocks"]] == [100.0]
