@@ -121,12 +121,13 @@ def plot(
         "o-",
         label=f"relational: {trace_games} expert games + Q(lambda) episodes",
     )
-    ax.plot(
-        [max(p["episode"], 1) for p in flat],
-        [p["mate_rate"] for p in flat],
-        "s-",
-        label="flat tabular Q-learning episodes",
-    )
+    if any(p["episode"] > 0 for p in flat):  # --flat-episodes 0 leaves only the start
+        ax.plot(
+            [max(p["episode"], 1) for p in flat],
+            [p["mate_rate"] for p in flat],
+            "s-",
+            label="flat tabular Q-learning episodes",
+        )
     ax.axhline(0.9, color="grey", ls="--", lw=0.8)
     ax.set_xscale("log")
     ax.set_xlabel("episodes (8x8, optimal defence, 50-move limit)")

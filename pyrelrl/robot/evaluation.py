@@ -63,7 +63,7 @@ class PolicyController:
         where: str = "",
     ):
         if mode not in MODES:
-            raise ValueError(f"mode must be discrete or continuous, not {mode!r}")
+            raise ValueError(f"mode must be one of {', '.join(MODES)}, not {mode!r}")
         if mode == "continuous" and lwr is None:
             raise ValueError("the continuous mode needs the policy's LWR registers (lwr.json)")
         if mode == "triangulated" and triangulation is None:
