@@ -72,3 +72,23 @@ def test_results_folder_with_config_instead_of_policy(tmp_path: Path) -> None:
     row = load_run(run)
     assert (row["experiment"], row["seed"], row["r_actions"]) == ("exp1_x", 3, {})
     assert [b["aileron"] for b in row["blocks"]] == [100.0]
+
+
+def test_figure_panels_keep_their_titles(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    pytest.importorskip("matplotlib")
+    import pyrelrl.flight.compare as cmp
+
+    seen: dict[str, object] = {}
+
+    def keep(fig, path, **kw):  # type: ignore[no-untyped-def]
+        seen["titles"] = [ax.get_title() for ax in fig.axes]
+        seen["suptitle"] = fig._suptitle.get_text() if fig._suptitle else ""
+
+    monkeypatch.setattr(cmp, "atomic_savefig", keep)
+    runs = [
+        load_run(_run(tmp_path / "a", "exp1", [True, False])),
+        load_run(_run(tmp_path / "b", "exp4", [False])),
+    ]
+    assert cmp.plot_comparison(runs, tmp_path / "f.png", title="study")
+    assert [t.split(":")[0] for t in seen["titles"]] == ["Figure 4", "Figure 5"]  # type: ignore[union-attr]
+    assert seen["suptitle"] == "study"
