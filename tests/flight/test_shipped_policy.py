@@ -20,6 +20,7 @@ from pyrelrl.learn.config import CONFIG_FILE
 POLICIES = registry.get("flight").folder() / "policies"
 SHIPPED = {
     "exp1": (("al", "el"), 1500),
+    "exp1_intervene": (("al", "el"), 1500),
     "exp1_extended": (("al_x", "el_x"), 1500),
     "exp1_extended_bc": (("al_x", "el_x"), 0),
     "exp1_compact": (("al_c", "el_c"), 600),
