@@ -9,7 +9,7 @@ from typing import Any
 
 from pyrelrl.fileio import atomic_write_text
 from pyrelrl.learn import Policy
-from pyrelrl.robot.evaluation import MODES, evaluate_policy, expert_runs, kind_tasks
+from pyrelrl.robot.evaluation import evaluate_policy, expert_runs, kind_tasks, modes_with
 from pyrelrl.robot.lwr import read_lwr, read_triangulation
 from pyrelrl.robot.maps import load_map
 
@@ -44,8 +44,7 @@ def run_demo(out: Path, *, seed: int = 0, map_name: str = "map2", tasks: int = 3
                 experts=experts,
                 progress=True,
             )
-            for mode in MODES
-            if mode != "triangulated" or tri is not None
+            for mode in modes_with(tri)
         }
     disc, cont = rows["discrete"], rows["continuous"]
     lower = {

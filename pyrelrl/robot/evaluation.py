@@ -35,6 +35,12 @@ MODES = ("discrete", "continuous", "triangulated")
 LAP_SEEDS = 1000
 
 
+def modes_with(triangulation: TriangulatedRegisters | None) -> tuple[str, ...]:
+    """The :data:`MODES` a policy folder can be driven in: ``triangulated`` needs its
+    ``triangulation.json`` (a folder trained before it existed: ``pyrelrl robot registers``)."""
+    return tuple(m for m in MODES if m != "triangulated" or triangulation is not None)
+
+
 class PolicyController:
     """The greedy policy as a controller for :func:`run_task`.
 

@@ -28,6 +28,7 @@ from pyrelrl.robot.evaluation import (
     evaluate_policy,
     expert_runs,
     kind_tasks,
+    modes_with,
     summary,
     task_row,
 )
@@ -60,8 +61,7 @@ def experiment_trial(trial: dict[str, Any]) -> str:
         if task_kind(kind) == "follow":
             experts.append(_leader_route_summary(m, kind, sorted(exp)))
         paths: dict[str, Any] = {"expert": [exp[i].path.tolist() for i in sorted(exp)]}
-        # A folder trained before triangulation.json existed: `pyrelrl robot registers`.
-        for mode in (md for md in MODES if md != "triangulated" or tri is not None):
+        for mode in modes_with(tri):
             res = evaluate_policy(
                 pol,
                 m,
