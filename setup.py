@@ -9,7 +9,7 @@ from pathlib import Path
 from setuptools import find_packages, setup
 from setuptools.command.build_py import build_py
 
-GZIP_ABOVE = 1_000_000  # bytes: only KRK's shipped policy (7.6 MB, 137 KB gzipped) is this big
+GZIP_ABOVE = 1_000_000  # bytes: only KRK's shipped policy (7.1 MB, 152 KB gzipped) is this big
 
 
 class BuildPy(build_py):

@@ -9,9 +9,10 @@
 Methods: ``ppo_raw`` (PPO, or MaskablePPO where actions are masked, on the raw twin:
 primitive observations and actions), ``ppo_relational`` (MaskablePPO on the relational view:
 the r-state and the shipped policy's r-action ids) and ``ours`` (the pipeline's
-``domains/<domain>/train.toml``: cloning, seeding, rQ / Q(lambda), with ``training.episodes``
-set to each point of the curve; ``ours_no_oracle`` with seeding from the traces' returns
-instead of an oracle; ``ours_few_demos`` with no RL episode, no oracle and only the task's
+``domains/<domain>/train.toml``, KRK's ``train_oracle.toml``: cloning, seeding, rQ /
+Q(lambda), with ``training.episodes`` set to each point of the curve; ``ours_no_oracle``
+with seeding from the traces' returns instead of an oracle; ``ours_few_demos`` with no RL
+episode, no oracle and only the task's
 ``demo_points`` expert episodes: how few demonstrations cloning needs). Every method is
 scored by greedy play on the same evaluation episodes (the same starts and seeds as
 ``pyrelrl eval`` and each domain's transfer figures).
@@ -77,6 +78,8 @@ class Task:
     """``ours_few_demos``: the numbers of expert episodes (``demo_key``) of its curve, no RL
     episodes and no oracle: how few demonstrations cloning needs."""
     demo_key: str = ""
+    config: str = ""
+    """The domain folder's configuration ``ours`` trains from ("": its ``train.toml``)."""
 
 
 # -- evaluation episodes, as each domain's own evaluation draws them --------------------------
@@ -153,6 +156,9 @@ TASKS: dict[str, Task] = {
         no_oracle={"strategy": "returns", "alpha": 0.1, "gamma": 0.95, "sweeps": 3},
         demo_points=(5, 10, 20, 50, 100, 200),
         demo_key="demonstrations.games",
+        # What the KRK rows were measured with: train.toml until the no-oracle pipeline with
+        # rollouts replaced it (domains/krk/README.md).
+        config="train_oracle.toml",
     ),
     "robot": Task(
         "robot",
@@ -325,11 +331,14 @@ def ours_config(task: Task, overrides: dict[str, Any], oracle: bool) -> Any:
     from pyrelrl.envs.configs import domain_config
     from pyrelrl.learn.config import apply_overrides, config_from_table
 
-    if oracle:
-        return domain_config(task.domain, overrides)
     spec = registry.get(task.domain)
     path = spec.default_config()
-    assert path is not None and task.no_oracle is not None
+    assert path is not None
+    if task.config:
+        path = path.with_name(task.config)
+    if oracle:
+        return domain_config(task.domain, overrides, config=path)
+    assert task.no_oracle is not None
     data = read_toml(path, "training config")
     data["seeding"] = dict(task.no_oracle)
     apply_overrides(data, [(tuple(k.split(".")), v) for k, v in overrides.items()])
@@ -381,7 +390,7 @@ def train_ours(
     if few_demos:
         changed += f", training.episodes = 0, {task.demo_key} in {list(task.demo_points)}"
     return {
-        "algorithm": f"pipeline (domains/{task.domain}/train.toml{changed})",
+        "algorithm": f"pipeline (domains/{task.domain}/{task.config or 'train.toml'}{changed})",
         "oracle_in_learner": bool(seeding.get("oracle")),
         "seconds": round(time.perf_counter() - start, 1),
         "curve": curve,

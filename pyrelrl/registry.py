@@ -172,7 +172,8 @@ class DomainSpec:
         return outcome_name(info)
 
     def finish(self, ctx: RunContext) -> dict[str, Any]:
-        """Domain artefacts written beside the exported policy (plots, LWR registers);
+        """Domain artefacts written beside the exported policy (plots, LWR registers), or a
+        last improvement of ``ctx.policy`` in place before it is exported (KRK's rollouts);
         returns what goes into ``policy.json``."""
         return {}
 

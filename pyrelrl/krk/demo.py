@@ -1,7 +1,8 @@
 """The KRK part of ``make demo``: the shipped policy's configuration (``domains/krk/train.toml``)
-trained through the pipeline with the demo's seed (the shipped policy used seed 3, chosen on
-8x8; the demo keeps its own, which was not chosen), then evaluated on 8x8 and on one other
-board size without relearning, printed beside the chapter's targets."""
+trained through the pipeline with the demo's seed (the shipped policy's seed was chosen on
+8x8; the demo keeps its own, which was not chosen) and, for time, 2 of its 8 iterations of
+policy improvement by rollouts, then evaluated on 8x8 and on one other board size without
+relearning, printed beside the chapter's targets."""
 
 from __future__ import annotations
 
@@ -51,6 +52,7 @@ def run_demo(
     result = {
         "seed": seed,
         "episodes": config.training.episodes,
+        "rollout_iterations": config.section("rollouts").iterations,
         "trace_games": config.section("demonstrations").games,
         "r_actions": summary.prepare["cloning"]["induced"]["krk"],
         "r_states": r_states,
@@ -70,7 +72,8 @@ def print_table(result: dict[str, Any]) -> None:
     print(
         f"KRK demo: {result['trace_games']} expert games -> {result['r_actions']} r-actions, "
         f"{result['r_states']} r-states; {result['episodes']} Q(lambda) episodes in "
-        f"{result['train_seconds']:.0f}s (total {result['total_seconds']:.0f}s)"
+        f"{result['train_seconds']:.0f}s, {result['rollout_iterations']} iterations of "
+        f"rollouts (the shipped policy: 8) (total {result['total_seconds']:.0f}s)"
     )
     print(
         f"{'board':>6} {'positions':>9} {'mate rate':>10} {'moves/dtm':>10} {'draws':>6} "

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pyrelrl.engine import Prolog
 from pyrelrl.krk import relational
@@ -18,11 +18,15 @@ from pyrelrl.krk.demonstrations import krk_demonstrations
 from pyrelrl.krk.evaluation import evaluate_on
 from pyrelrl.krk.quality import QualityParams, QualitySeeding
 from pyrelrl.krk.relational import CACHE_SIZE, KRKEnv, Rewards, krk_domain
+from pyrelrl.krk.rollouts import Rollouts, improve_by_rollouts
 from pyrelrl.krk.sections import Environment, Experts
 from pyrelrl.krk.tablebase import Tablebase
 from pyrelrl.learn import Domain, Policy, RunConfig
 from pyrelrl.learn.seeding import Demonstrations, SeedingStrategy
 from pyrelrl.registry import DomainSpec
+
+if TYPE_CHECKING:
+    from pyrelrl.learn.pipeline import RunContext
 
 
 @cache
@@ -36,7 +40,12 @@ class KRKSpec(DomainSpec):
 
     name = "krk"
     description = "king and rook against king: mate from won positions, 5x5 to 16x16"
-    sections = {"environment": Environment, "demonstrations": Experts, "rewards": Rewards}
+    sections = {
+        "environment": Environment,
+        "demonstrations": Experts,
+        "rewards": Rewards,
+        "rollouts": Rollouts,
+    }
     strategies = {"quality": QualityParams}
     success_key = "mate"
 
@@ -102,6 +111,22 @@ class KRKSpec(DomainSpec):
         )
         return res.figures()
 
+    def finish(self, ctx: RunContext) -> dict[str, Any]:
+        """``[rollouts]``: improve the greedy policy by rollouts after the RL episodes
+        (:mod:`pyrelrl.krk.rollouts`), before it is exported."""
+        params: Rollouts = ctx.config.section("rollouts")
+        if params.iterations == 0:
+            return {}
+        report = improve_by_rollouts(
+            ctx.policy,
+            self.make_env(ctx.config),
+            params,
+            seed=ctx.config.seed,
+            avoid_revisits=ctx.config.training.avoid_revisits,
+            progress=ctx.progress,
+        )
+        return {"rollouts": report}
+
     def add_commands(self, subparsers: Any) -> None:
         from pyrelrl.krk import cli
 
@@ -110,7 +135,7 @@ class KRKSpec(DomainSpec):
     def demo(self, out: Path, *, seed: int) -> dict[str, Any]:
         from pyrelrl.krk.demo import run_demo
 
-        return run_demo(out, seed)
+        return run_demo(out, seed, overrides=[(("rollouts", "iterations"), 2)])
 
 
 SPEC = KRKSpec()

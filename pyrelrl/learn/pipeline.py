@@ -46,6 +46,7 @@ class RunContext:
     out: Path
     result: TrainResult
     demonstrations: Demonstrations | None = None
+    progress: bool = False
 
 
 @dataclass
@@ -317,7 +318,7 @@ def _run(
         "induced_by_teacher": sum(int(r.get("induced", 0)) for r in result.history),
     }
     policy = Policy(domain, {k: a.q for k, a in agents.items()})
-    ctx = RunContext(spec, config, domain, policy, folder.folder, result, demos)
+    ctx = RunContext(spec, config, domain, policy, folder.folder, result, demos, progress)
     domain_report = spec.finish(ctx)
     meta = {
         "name": config.name,

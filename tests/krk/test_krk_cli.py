@@ -130,8 +130,8 @@ def test_eval_json_fields(tmp_path):
         "policy",
     }
     assert data["size"] == 5 and data["positions"] == 20 and 0 <= data["mate_rate"] <= 1
-    # 7,677: the policy's learned and fallback r-actions (Exhibit 1 lives in exhibit1.pl now)
-    assert data["r_actions"] == 7677 and data["extra"] == {"games": 20, "avoid_revisits": True}
+    # 7,661: the policy's learned and fallback r-actions (Exhibit 1 lives in exhibit1.pl now)
+    assert data["r_actions"] == 7661 and data["extra"] == {"games": 20, "avoid_revisits": True}
     with pytest.raises(ConfigError, match="not a policy folder"):
         run("krk", "eval", "--policy", str(tmp_path), "--size", "5", "--quiet")
     with pytest.raises(InputError):

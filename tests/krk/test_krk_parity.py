@@ -47,7 +47,7 @@ def test_python_and_prolog_choose_alike_on_sampled_positions(shipped, tb8):
 def test_shipped_policy_answers_best_action(shipped):
     assert len(shipped.tables[KIND]) > 100
     meta = json.loads((POLICY / "policy.json").read_text())
-    assert meta["domain"] == "krk" and meta["oracle_in_learner"] is True
+    assert meta["domain"] == "krk" and meta["oracle_in_learner"] is False
     assert meta["extra_rules"] == ["../../fallback.pl"]
     s = P("e6", "a1", "e8")
     res = shipped.domain.prolog.query_once(

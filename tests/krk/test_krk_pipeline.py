@@ -38,17 +38,23 @@ def files(folder: Path) -> dict[str, str]:
 
 def test_the_default_configuration_is_the_shipped_policys():
     cfg = config(SPEC.default_config())
-    assert cfg.seed == 3 and cfg.seeding.strategy == "quality"
+    assert cfg.seed == 6 and cfg.seeding.strategy == "returns"
+    assert cfg.section("rollouts").iterations == 8
     assert cfg.learning.q_init == -62.0 and cfg.training.no_action_reward == -100.0
-    assert cfg.seeding.post_bonus == {"box_change": {"shrinks": 2.0, "grows": -2.0}}
     shipped = SPEC.default_policy()
     assert shipped is not None
     assert config(shipped / "config.toml").digest() == cfg.digest()
-    # train_no_oracle.toml: the same pipeline with [seeding] from the traced games' returns.
+    # train_no_oracle.toml: the same pipeline without the rollouts; train_oracle.toml seeds Q
+    # from the tablebase's judgement (an oracle) with the box_change prior, no rollouts.
     free = config(SPEC.default_config().with_name("train_no_oracle.toml"))
     assert free.seeding.strategy == "returns"
     differ = {k.split(".")[0] for k in free.differences(cfg)}
-    assert differ == {"seed", "seeding"}, differ
+    assert differ <= {"seed", "rollouts"} and "rollouts" in differ, differ
+    oracle = config(SPEC.default_config().with_name("train_oracle.toml"))
+    assert oracle.seeding.strategy == "quality"
+    assert oracle.seeding.post_bonus == {"box_change": {"shrinks": 2.0, "grows": -2.0}}
+    differ = {k.split(".")[0] for k in oracle.differences(cfg)}
+    assert differ <= {"seed", "seeding", "rollouts"} and "seeding" in differ, differ
 
 
 def test_configuration_errors_name_the_file_and_line(tmp_path):

@@ -490,7 +490,7 @@ def test_indexed_answers_are_every_clauses_with_the_shipped_policy(prolog):
     with krk_domain(prolog=prolog, cache_size=0) as d:
         d.consult_extra(POLICY / "learned.pl")
         d.consult_extra(fallback_path())
-        assert len(d.r_action_ids(KIND)) == 7677  # learned + fallbacks (no Exhibit 1)
+        assert len(d.r_action_ids(KIND)) == 7661  # learned + fallbacks (no Exhibit 1)
         for n, count in ((8, 25), (5, 8), (12, 8)):
             for s in (position_term(p, n) for p in legal_positions(n, count, n)):
                 got = indexed(d, s)
