@@ -182,9 +182,13 @@ def _label(group: list[Run]) -> str:
     return f"{name}: {len(group)} seeds ({', '.join(str(r.seed) for r in group)})"
 
 
-def learning_curves(runs: list[Run], key: str, window: int | None = None) -> dict[str, Any]:
+def learning_curves(
+    runs: list[Run], key: str, window: int | None = None, eval_key: str | None = None
+) -> dict[str, Any]:
     """Every plotted number: per group of runs the smoothed training metric (mean, min,
-    max over its runs, episodes all of them reached) and its greedy evaluations."""
+    max over its runs, episodes all of them reached) and its greedy evaluations (of
+    ``eval_key``, default ``key``: an evaluation may name its figure otherwise, e.g. the
+    robot's ``success_rate`` against its episodes' ``success``)."""
     if not runs:
         raise InputError("give at least one run folder")
     if window is not None and window < 1:
@@ -201,10 +205,10 @@ def learning_curves(runs: list[Run], key: str, window: int | None = None) -> dic
                 "seeds": [r.seed for r in group],
                 "episodes": n,
                 **_band([s[:n] for s in series]),
-                "evaluations": _evaluations(group, key),
+                "evaluations": _evaluations(group, eval_key or key),
             }
         )
-    return {"metric": key, "window": window, "groups": groups}
+    return {"metric": key, "eval_metric": eval_key or key, "window": window, "groups": groups}
 
 
 def draw(curves: dict[str, Any], out: Path) -> None:
@@ -231,6 +235,9 @@ def draw(curves: dict[str, Any], out: Path) -> None:
                 axes[1].fill_between(
                     ev["after_episodes"], ev["min"], ev["max"], color=colour, alpha=0.2, lw=0
                 )
+            if ev["after_episodes"][0] == 0:
+                # What the traces alone gave (cloning + seeding): the level RL must beat.
+                axes[1].axhline(ev["mean"][0], color=colour, ls="--", lw=0.8)
     metric, window = curves["metric"], curves["window"]
     train_ax.set_xlabel("training episodes")
     train_ax.set_ylabel(f"{metric} (moving mean of {window})" if window > 1 else metric)
@@ -238,8 +245,8 @@ def draw(curves: dict[str, Any], out: Path) -> None:
     train_ax.legend(fontsize=7)
     if with_evals:
         axes[1].set_xlabel("training episodes")
-        axes[1].set_ylabel(metric)
-        axes[1].set_title("greedy evaluations")
+        axes[1].set_ylabel(curves.get("eval_metric", metric))
+        axes[1].set_title("greedy evaluations (dashed: before RL)")
     fig.tight_layout()
     atomic_savefig(fig, out, dpi=90)
     plt.close(fig)
@@ -261,12 +268,18 @@ def register(sub: argparse._SubParsersAction) -> None:
         "key when the rows have it, else reward)",
     )
     plot.add_argument("--window", type=int, help="moving-mean episodes (default: 1/50 of a run)")
+    plot.add_argument(
+        "--eval-metric",
+        help="the greedy evaluations' figure (default: --metric), e.g. success_rate",
+    )
     plot.set_defaults(func=cmd_plot)
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
     runs = [read_run(folder) for folder in args.runs]
-    curves = learning_curves(runs, args.metric or default_metric(runs[0]), args.window)
+    curves = learning_curves(
+        runs, args.metric or default_metric(runs[0]), args.window, args.eval_metric
+    )
     data = args.out.with_suffix(".json")
     atomic_write_text(data, json.dumps(curves, indent=1) + "\n")
     draw(curves, args.out)

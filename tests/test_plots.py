@@ -98,6 +98,21 @@ def test_default_metric_is_the_domains_success_key(runs, tmp_path):
     assert json.loads(out.with_suffix(".json").read_text())["metric"] == "success"
 
 
+def test_evaluations_may_name_their_figure_otherwise(runs):
+    """The evaluations' panel reads --eval-metric (the robot's success_rate against its
+    episodes' success); a key the evaluations lack leaves the panel out."""
+    run = read_run(runs["seed1"])
+    steps = learning_curves([run], "success", window=1, eval_key="steps")
+    assert steps["eval_metric"] == "steps"
+    assert steps["groups"][0]["evaluations"]["mean"] == _column(
+        runs["seed1"], "steps", "evaluations.jsonl"
+    )
+    assert (
+        learning_curves([run], "success", window=1, eval_key="w100")["groups"][0]["evaluations"]
+        is None
+    )
+
+
 def test_metric_values():
     row = {"episode": 3, "reward": {"al": 1.5, "el": -0.5}, "success": True, "steps": 7}
     assert metric_value(row, "reward") == 1.0

@@ -48,6 +48,9 @@ DRIVERS: dict[str, DriverStyle] = {
     "planner_slow": DriverStyle(v_max=0.25, lookahead=0.5),
     "planner_fast": DriverStyle(v_max=0.55, omega_max=1.3, lookahead=0.8, turn_in_place=1.2),
     "planner_noisy": DriverStyle(v_noise=0.06, omega_noise=0.3),
+    # A poor expert for the mixed-quality experiments: its turn rate is mostly noise, so
+    # many of its frames clone turns where the others drive on.
+    "planner_erratic": DriverStyle(v_noise=0.1, omega_noise=1.2),
 }
 
 

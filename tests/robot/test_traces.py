@@ -109,3 +109,17 @@ def test_landmark_values_are_checked(recorded, tmp_path: Path) -> None:
     with pytest.raises(TraceError, match="angle") as e:
         read_trace(_corrupt(recorded[0], tmp_path / "bad.jsonl", 9, edit))
     assert e.value.line == 9
+
+
+def test_the_erratic_driver_is_a_poorer_expert(map1: RobotMap) -> None:
+    """The mixed-quality experiments' poor expert: on the same navigate task it turns where
+    the planner drives on, and takes longer to reach the goal."""
+    i = next(i for i, t in enumerate(map1.tasks) if t.kind == "navigate")
+    good, good_res = record_task(map1, i, "planner", seed=1)
+    poor, poor_res = record_task(map1, i, "planner_erratic", seed=1)
+
+    def turns(trace) -> float:
+        return sum(s.action.startswith("turn") for s in trace.steps) / len(trace.steps)
+
+    assert turns(poor) > turns(good) + 0.2
+    assert poor_res.steps > good_res.steps
