@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -43,6 +43,10 @@ class Rollouts:
     fail_moves: float = field(default=80.0, metadata={"min": 0.0})
     """Moves charged for a rollout that does not end in mate (stalemate, lost rook,
     timeout)."""
+
+    #: Absent from ``config.toml`` and the digest when every key is at its default, so that
+    #: configurations written before this section existed keep their digests.
+    omitted_at_defaults: ClassVar[bool] = True
 
 
 def improve_by_rollouts(

@@ -238,6 +238,8 @@ class RunConfig:
         if self.planning != PlanningConfig() or self.plans():
             out["planning"] = to_table(self.planning)
         for name, section in self.sections.items():
+            if getattr(section, "omitted_at_defaults", False) and section == type(section)():
+                continue  # a later addition: older configurations keep their digests
             out[name] = to_table(section)
         return out
 

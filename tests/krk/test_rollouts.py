@@ -59,3 +59,14 @@ def test_a_rollout_counts_its_first_move_and_charges_a_failure():
     assert _moves((1.0, None), rows, 80.0) == 1.0
     assert _moves((None, 0), rows, 80.0) == 5.0
     assert _moves((None, 1), rows, 80.0) == 80.0
+
+
+def test_the_section_is_left_out_at_its_defaults_so_older_digests_hold():
+    """Configurations written before ``[rollouts]`` existed keep their digests (their
+    checkpoints resume, their recorded results match); a run that uses it records it."""
+    off = config()
+    assert "rollouts" not in off.to_table()
+    assert "[rollouts]" not in off.to_toml()
+    on = config("rollouts.iterations=1")
+    assert on.to_table()["rollouts"]["iterations"] == 1
+    assert on.digest() != off.digest() and on.differences(off) == ["rollouts"]
