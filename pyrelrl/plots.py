@@ -245,7 +245,7 @@ def draw(curves: dict[str, Any], out: Path) -> None:
     train_ax.legend(fontsize=7)
     if with_evals:
         axes[1].set_xlabel("training episodes")
-        axes[1].set_ylabel(curves.get("eval_metric", metric))
+        axes[1].set_ylabel(curves["eval_metric"])
         axes[1].set_title("greedy evaluations (dashed: before RL)")
     fig.tight_layout()
     atomic_savefig(fig, out, dpi=90)

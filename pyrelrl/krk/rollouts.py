@@ -139,6 +139,7 @@ def _wastes(
     # the continuation game played from the position after it).
     plans: list[tuple[Any, dict[int, list[tuple[float | None, int | None]]]]] = []
     continuations: list[Position] = []
+    game = KRKGame(tb.n, tb, defence=env.game.defence, max_moves=env.game.max_moves)
     bar = Progress(len(positions), f"rollouts {it + 1}/{params.iterations}", enabled=progress)
     for pos in positions:
         rs, app = domain.rstate_and_actions(KIND, position_term(pos, tb.n))
@@ -146,7 +147,6 @@ def _wastes(
         for rid, moves in sorted(offered(app, last).items()):
             k = len(moves)
             picks = range(k) if k <= params.instances else rng.choice(k, params.instances, False)
-            game = KRKGame(tb.n, tb, defence=env.game.defence, max_moves=env.game.max_moves)
             cells: list[tuple[float | None, int | None]] = []
             for j in sorted(int(x) for x in picks):
                 game.rng = np.random.default_rng([seed, it, len(continuations), j])
