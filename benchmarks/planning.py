@@ -60,6 +60,8 @@ class Setting:
     seed_base: dict[str, int] = field(default_factory=dict)
     register: str = ""
     """``module:ATTR`` of a domain outside the registry (the grid world)."""
+    per_method: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """Overrides of one method only (a smaller episode budget where rQ's is costly)."""
 
 
 GRID, BLOCKS = "examples/gridworld/train.toml", "domains/blocks/train.toml"
@@ -104,6 +106,27 @@ SETTINGS = {
         "pct_within_100ft",
         ("training.episodes=60", "training.eval_every=20", "training.eval_episodes=3"),
     ),
+    # The chapter's features, where rQ needs its 1,500 flights: the best learner of
+    # domains/flight/README.md (intervening teacher, exploration on eight_goals) with Q
+    # started from the experts' vote, so that the first evaluation is cloning alone. The
+    # model-based learners get a fifth of rQ's budget: 5x fewer flights is the goal.
+    "flight_chapter": Setting(
+        "flight",
+        "domains/flight/experiments/exp1_rspace_continue.toml",
+        "pct_within_100ft",
+        (
+            'environment.exploration_mission="eight_goals"',
+            "demonstrations.teacher_intervenes=true",
+            'seeding.strategy="prior"',
+            "seeding.weight=3",
+            "training.eval_every=250",
+            "training.eval_episodes=10",
+        ),
+        per_method={
+            "dyna": ("training.episodes=300", "training.eval_every=100"),
+            "prioritized_sweeping": ("training.episodes=300", "training.eval_every=100"),
+        },
+    ),
 }
 """Experiments by name (``_noseed``: the same without Q seeding, so that rQ's Q starts flat
 and only the model carries what the traces' returns say)."""
@@ -111,7 +134,7 @@ and only the model carries what the traces' returns say)."""
 
 def overrides(setting: Setting, method: str, seed: int) -> list[str]:
     per_seed = [f"{k}={setting.seed_base.get(k, 0) + seed}" for k in setting.seed_keys]
-    return [*setting.overrides, *per_seed, *METHODS[method]]
+    return [*setting.overrides, *per_seed, *METHODS[method], *setting.per_method.get(method, ())]
 
 
 def results_path(domain: str) -> Path:
@@ -186,10 +209,14 @@ def experiment(name: str, seeds: list[int], methods: list[str], work: Path) -> N
             if old is not None and old["config_sha256"] == config.digest():
                 continue
             print(f"{name} {key} ...", file=sys.stderr, flush=True)
-            data["runs"][key] = one_run(name, method, seed, work)
-            last = data["runs"][key]["curve"][-1]
-            print(f"  {last['success']} after {last['after_episodes']}", file=sys.stderr)
-            atomic_write_text(results_path(name), json.dumps(data, indent=1) + "\n")
+            result = one_run(name, method, seed, work)
+            print(f"  {result['curve'][-1]}", file=sys.stderr)
+            # Re-read before writing: another process may be running other methods of the
+            # same experiment (one per core) and have saved its runs meanwhile.
+            saved = load_results(name)
+            saved.update({k: v for k, v in data.items() if k != "runs"})
+            saved["runs"][key] = data["runs"][key] = result
+            atomic_write_text(results_path(name), json.dumps(saved, indent=1) + "\n")
 
 
 # -- the report ----------------------------------------------------------------------------
@@ -227,6 +254,7 @@ def summarise(data: dict[str, Any]) -> dict[str, Any]:
             "final_mean": sum(finals) / len(finals),
             "final_worst": min(finals),
             "start_mean": sum(r["curve"][0]["success"] for r in mine) / len(mine),
+            "episodes_trained": max(r["curve"][-1]["after_episodes"] for r in mine),
         }
     base = out["methods"]["rq"]["episodes_mean"]
     for row in out["methods"].values():
@@ -246,11 +274,12 @@ def report() -> None:
         "Episodes until the greedy policy first reaches the target: rQ's final success, the "
         "mean over its seeds. `value_iteration` solves the model of the traces alone (0 "
         "episodes). Mean (worst) over seeds; `-` where a seed never reached it within "
-        "rQ's budget (the mean then counts the budget).",
+        "its episodes (the mean then counts rQ's budget).",
         "",
-        "| experiment | metric | target | method | seeds | episodes to target, mean (worst) | "
-        "reached | start | final, mean (worst) | speedup vs rQ |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| experiment | metric | target | method | seeds | episodes trained | "
+        "episodes to target, mean (worst) | reached | start | final, mean (worst) | "
+        "speedup vs rQ |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     summaries = {}
     for domain in SETTINGS:
@@ -267,7 +296,8 @@ def report() -> None:
             sp = "-" if sp is None else (sp if isinstance(sp, str) else f"{sp:.1f}x")
             lines.append(
                 f"| {domain} | {data['metric']} | {s['target']:.3f} | {method} | "
-                f"{len(row['seeds'])} | {row['episodes_mean']:.0f} ({worst}) | "
+                f"{len(row['seeds'])} | {row['episodes_trained']} | "
+                f"{row['episodes_mean']:.0f} ({worst}) | "
                 f"{row['reached']}/{len(row['seeds'])} | {row['start_mean']:.3f} | "
                 f"{row['final_mean']:.3f} ({row['final_worst']:.3f}) | {sp} |"
             )

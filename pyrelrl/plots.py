@@ -272,6 +272,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--eval-metric",
         help="the greedy evaluations' figure (default: --metric), e.g. success_rate",
     )
+    plot.add_argument(
+        "--label",
+        action="append",
+        default=[],
+        help="a curve's legend label, once per curve in the order of their first run "
+        "(default: the configuration's name and seeds)",
+    )
     plot.set_defaults(func=cmd_plot)
 
 
@@ -280,6 +287,14 @@ def cmd_plot(args: argparse.Namespace) -> int:
     curves = learning_curves(
         runs, args.metric or default_metric(runs[0]), args.window, args.eval_metric
     )
+    if args.label:
+        if len(args.label) != len(curves["groups"]):
+            raise InputError(
+                f"{len(args.label)} --label for {len(curves['groups'])} curves "
+                f"({'; '.join(g['label'] for g in curves['groups'])})"
+            )
+        for group, label in zip(curves["groups"], args.label, strict=True):
+            group["label"] = label
     data = args.out.with_suffix(".json")
     atomic_write_text(data, json.dumps(curves, indent=1) + "\n")
     draw(curves, args.out)

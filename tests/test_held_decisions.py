@@ -3,17 +3,25 @@ applicable r-action (the episode ends, or the kind repeats its action and learns
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
-from examples.gridworld.gridworld import ExpertTeacher, GridEnv
+from examples.gridworld.gridworld import SPEC, ExpertTeacher, GridEnv, expert_episodes
 from pyrelrl.engine import Term
 from pyrelrl.errors import ConfigError
 from pyrelrl.learn import QTable, RQLearning, explore, run_episode
 from pyrelrl.learn.agents import HeldDecisions
 from pyrelrl.learn.config import Schema, config_from_table
+from pyrelrl.learn.domain import Domain
+from pyrelrl.learn.estimate import add_demonstrations
 from pyrelrl.learn.exploration import UniformChooser
-from pyrelrl.learn.pipeline import make_agents
+from pyrelrl.learn.model import RModel
+from pyrelrl.learn.modelbased import PlanningAgent
+from pyrelrl.learn.pipeline import make_agents, make_planner
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_an_r_action_is_held_and_rewarded_once_per_r_transition():
@@ -67,11 +75,50 @@ def test_the_config_wraps_the_learner_and_leaves_old_digests_alone():
     assert not isinstance(make_agents(plain, {"nav": QTable(-1.0)})["nav"], HeldDecisions)
 
 
-def test_held_decisions_refuse_the_model_based_learners():
-    with pytest.raises(ConfigError, match="rstate"):
-        _config({"algorithm": "dyna", "decisions": "rstate"})
+def test_a_held_planner_tapes_r_transitions_and_plans_on_them():
+    held = _config({"algorithm": "dyna", "decisions": "rstate", "decision_reward": -1.0})
+    agents = make_agents(held, {"nav": QTable(0.0)})
+    agent = agents["nav"]
+    assert isinstance(agent, HeldDecisions) and isinstance(agent.inner, PlanningAgent)
+    rng = np.random.default_rng(0)
+    agent.start("s1", [3], rng)
+    for _ in range(3):
+        agent.step(2.0, "s1", [3], False, rng)
+    agent.step(2.0, "s2", [5], False, rng)
+    agent.step(10.0, "s2", [], True, rng)
+    model = RModel()
+    agent.inner.tape.commit(model.kind("nav"), "goal")
+    m = model.kind("nav")
+    assert m.transitions() == 2  # two decisions, not five steps
+    assert m.successors("s1", 3) == [("s2", 1.0)] and m.mean_reward("s1", 3) == 7.0
+    assert m.mean_reward("s2", 5) == 9.0
+    assert make_planner(SPEC, held, agents) is not None
     with pytest.raises(ConfigError, match="step, rstate|one of"):
         _config({"decisions": "sometimes"})
+
+
+def test_held_traces_count_one_decision_per_r_state_run(prolog):
+    from pyrelrl.learn.cloning import clone
+
+    demos = expert_episodes(5, GridEnv(6), 0.3, 100)
+    with Domain(ROOT / "examples/gridworld/rules.pl", prolog=prolog) as d:
+        clone(d, demos.frames, kinds=("nav",), progress=False)
+        steps, decisions = RModel(), RModel()
+        add_demonstrations(d, demos, ["nav"], steps)
+        add_demonstrations(d, demos, ["nav"], decisions, held={"nav": -1.0})
+    per_step, held = steps.kinds["nav"], decisions.kinds["nav"]
+
+    def total(m):
+        return sum(m.mean_reward(s, a) * m.visits(s, a) for s, a in m.pairs())
+
+    n = held.transitions()
+    assert 0 < n < per_step.transitions()
+    # Every step's reward is in exactly one decision, and each decision pays its -1 once.
+    assert total(held) == pytest.approx(total(per_step) - n)
+    # A decision ends where the r-state changes (a self-loop only when the expert's
+    # r-action changed inside one r-state).
+    loops = sum(row.get(i, 0) for (i, _), row in held.counts.items())
+    assert loops < n
 
 
 def _toy_with_two_r_actions(toy):

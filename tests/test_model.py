@@ -105,6 +105,21 @@ def test_model_pl_reads_back_to_the_same_counts(prolog, tmp_path):
     assert (again / MODEL_FILE).read_text() == (out / MODEL_FILE).read_text()
 
 
+def test_a_held_planner_runs_end_to_end_on_decisions(prolog, tmp_path):
+    out = tmp_path / "held"
+    held = ('learning.decisions="rstate"', "learning.decision_reward=-1.0")
+    cfg = grid_config("learning.algorithm=prioritized_sweeping", "training.episodes=20", *held)
+    run(SPEC, cfg, out, prolog=prolog, progress=False).policy.close()
+    model = read_model(prolog, out / MODEL_FILE).kinds["nav"]
+    plain = tmp_path / "plain"
+    cfg = grid_config("learning.algorithm=prioritized_sweeping", "training.episodes=20")
+    run(SPEC, cfg, plain, prolog=prolog, progress=False).policy.close()
+    # One count per decision (the traces' steps merged too): fewer than one per step.
+    assert (
+        0 < model.transitions() < read_model(prolog, plain / MODEL_FILE).kinds["nav"].transitions()
+    )
+
+
 def test_swipl_answers_r_transition_probabilities_from_the_folder(tmp_path):
     out = tmp_path / "run"
     run(SPEC, grid_config("learning.algorithm=dyna", "training.episodes=30"), out, progress=False)

@@ -90,6 +90,17 @@ def test_runs_differing_by_seed_are_one_curve_with_a_band(runs, tmp_path, capsys
     assert np.allclose(ev["mean"], per_seed.mean(axis=0))
 
 
+def test_labels_name_the_curves_in_order_and_must_match_their_number(runs, tmp_path):
+    png = tmp_path / "labelled.png"
+    folders = [str(runs[k]) for k in ("seed1", "other", "seed2")]
+    argv = ["plot", *folders, "--out", str(png), "--label", "seeds 1, 2", "--label", "other"]
+    assert main(argv) == 0
+    data = json.loads(png.with_suffix(".json").read_text())
+    assert [g["label"] for g in data["groups"]] == ["seeds 1, 2", "other"]
+    assert main(argv[:-2]) == 2  # one label for two curves: refused, nothing written over
+    assert json.loads(png.with_suffix(".json").read_text()) == data
+
+
 def test_default_metric_is_the_domains_success_key(runs, tmp_path):
     curves = learning_curves([read_run(runs["seed1"])], "success", window=1)
     assert curves["groups"][0]["mean"] == _column(runs["seed1"], "success")

@@ -99,7 +99,8 @@ class LearningConfig:
     )
     """``step``: a choice and an update at every primitive step (Algorithm 1 as written);
     ``rstate``: an r-action is held until the r-state changes, one update per r-transition
-    (:class:`~pyrelrl.learn.agents.HeldDecisions`). Not with the model-based algorithms."""
+    (:class:`~pyrelrl.learn.agents.HeldDecisions`). With a model-based algorithm the model
+    counts r-transitions too, the traces' steps merged into decisions the same way."""
     decision_reward: float = field(default=0.0, metadata={"omit_default": True})
     """``decisions = "rstate"`` only: reward added to every decision (the r-MDP's step cost;
     e.g. -1 with the environment's own per-step reward set to 0)."""
@@ -305,7 +306,6 @@ def parse_config(data: Mapping[str, Any], schema: Schema, src: Source | None = N
         k: build(cls, _table(data, k, src), src, (k,)) for k, cls in _CORE.items()
     }
     agents = _agents(_table(data, "agents", src), src)
-    _check_decisions(cores["learning"], agents, src)
     seeding = _seeding(_table(data, "seeding", src), schema, src)
     sections: dict[str, Any] = {
         k: build(cls, _table(data, k, src), src, (k,)) for k, cls in schema.sections.items()
@@ -331,22 +331,6 @@ def _agents(table: Mapping[str, Any], src: Source) -> dict[str, dict[str, Any]]:
         full = build(LearningConfig, overrides, src, ("agents", kind))
         out[kind] = {k: getattr(full, k) for k in overrides}
     return out
-
-
-def _check_decisions(
-    learning: LearningConfig, agents: Mapping[str, Mapping[str, Any]], src: Source
-) -> None:
-    """Held decisions wrap the model-free learners only (the planners' model counts every
-    primitive step)."""
-    where = [(("learning",), learning)] + [
-        (("agents", k), dataclasses.replace(learning, **o)) for k, o in agents.items()
-    ]
-    for key, lc in where:
-        if lc.decisions == "rstate" and lc.algorithm in MODEL_BASED:
-            raise src.error(
-                f'decisions = "rstate" works with q, sarsa and qlambda, not {lc.algorithm}',
-                key,
-            )
 
 
 def _seeding(table: Mapping[str, Any], schema: Schema, src: Source) -> SeedingConfig:

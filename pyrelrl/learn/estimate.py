@@ -36,16 +36,26 @@ def add_demonstrations(
     kinds: Sequence[str],
     model: RModel,
     *,
+    held: Mapping[str, float] | None = None,
     progress: bool = False,
 ) -> dict[str, int]:
     """Count every step of ``demos.episodes`` into ``model``; returns the steps per kind no
-    r-action covers (left out)."""
+    r-action covers (left out).
+
+    A kind in ``held`` (kind -> its ``decision_reward``) learns held decisions, so its model
+    counts r-transitions as :class:`~pyrelrl.learn.agents.HeldDecisions` gives them: the
+    trace's consecutive steps in one r-state under one covering r-action are one decision,
+    their rewards summed plus the decision reward."""
+    held = held or {}
     skipped = dict.fromkeys(kinds, 0)
     last = domain.last_resorts()
     bar = Progress(len(demos.episodes), "model from traces", enabled=progress)
     for episode in demos.episodes:
         for kind in kinds:
             m = model.kind(kind)
+            bonus = held.get(kind)
+            hold: tuple[RState, int, float] | None = None  # the decision being held
+            s2: RState | None = None
             for tr in episode:
                 s, app = domain.rstate_and_actions(kind, tr.state)
                 m.offer(s, sorted(offered(app, last)))
@@ -53,16 +63,27 @@ def add_demonstrations(
                 a = domain.covering(kind, tr.state, action)
                 if a is None:
                     a = min((i for i, acts in app.items() if action in acts), default=None)
+                if hold is not None and (hold[0], hold[1]) != (s, a):
+                    m.add(hold[0], hold[1], hold[2] + (bonus or 0.0), s)
+                    hold = None
                 if a is None:
                     skipped[kind] += 1
                     continue
-                r = tr.reward[kind] if isinstance(tr.reward, Mapping) else tr.reward
+                r = float(tr.reward[kind] if isinstance(tr.reward, Mapping) else tr.reward)
                 if tr.done:
                     s2 = terminal(TRACE_END)
                 else:
                     s2, app2 = domain.rstate_and_actions(kind, tr.next_state)
                     m.offer(s2, sorted(offered(app2, last)))
-                m.add(s, a, float(r), s2)
+                if bonus is None:
+                    m.add(s, a, r, s2)
+                    continue
+                hold = (s, a, r + (hold[2] if hold is not None else 0.0))
+                if tr.done or s2 != s:
+                    m.add(s, a, hold[2] + bonus, s2)
+                    hold = None
+            if hold is not None and s2 is not None:
+                m.add(hold[0], hold[1], hold[2] + (bonus or 0.0), s2)
         bar.update(1)
     bar.close()
     model.sources.append(

@@ -157,8 +157,8 @@ def make_agents(config: RunConfig, tables: dict[str, QTable]) -> dict[str, Agent
             agents[kind] = PlanningAgent(q=q, alpha=lc.alpha, gamma=lc.gamma, epsilon=lc.epsilon)
         else:
             agents[kind] = make_agent(lc.algorithm, q, **hyper)
-            if lc.decisions == "rstate":
-                agents[kind] = HeldDecisions(agents[kind], lc.decision_reward)
+        if lc.decisions == "rstate":
+            agents[kind] = HeldDecisions(agents[kind], lc.decision_reward)
     return agents
 
 
@@ -171,7 +171,12 @@ def make_planner(spec: DomainSpec, config: RunConfig, agents: dict[str, Agent]) 
     }
     if not algorithms:
         return None
-    planning = {k: a for k, a in agents.items() if k in algorithms}
+    # A held learner's inner agent is the one that sees (and tapes) r-transitions.
+    planning = {
+        k: a.inner if isinstance(a, HeldDecisions) else a
+        for k, a in agents.items()
+        if k in algorithms
+    }
     assert all(isinstance(a, PlanningAgent) for a in planning.values())
     return Planner(
         planning,  # type: ignore[arg-type]
@@ -253,7 +258,14 @@ def _run(
         planner = make_planner(spec, config, agents)
         if planner is not None:
             if demos is not None and config.planning.demonstrations:
-                skipped = add_demonstrations(domain, demos, list(planner.algorithms), planner.model)
+                held = {
+                    k: config.learning_for(k).decision_reward
+                    for k in planner.algorithms
+                    if config.learning_for(k).decisions == "rstate"
+                }
+                skipped = add_demonstrations(
+                    domain, demos, list(planner.algorithms), planner.model, held=held
+                )
                 prep["model_skipped"] = skipped
             prep["planning"] = planner.start()
         extra = {"prepare": prep}
