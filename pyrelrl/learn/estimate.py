@@ -53,7 +53,7 @@ def add_demonstrations(
     for episode in demos.episodes:
         for kind in kinds:
             m = model.kind(kind)
-            bonus = held.get(kind)
+            is_held, cost = kind in held, held.get(kind, 0.0)
             hold: tuple[RState, int, float] | None = None  # the decision being held
             s2: RState | None = None
             for tr in episode:
@@ -64,7 +64,7 @@ def add_demonstrations(
                 if a is None:
                     a = min((i for i, acts in app.items() if action in acts), default=None)
                 if hold is not None and (hold[0], hold[1]) != (s, a):
-                    m.add(hold[0], hold[1], hold[2] + (bonus or 0.0), s)
+                    m.add(hold[0], hold[1], hold[2] + cost, s)
                     hold = None
                 if a is None:
                     skipped[kind] += 1
@@ -75,15 +75,15 @@ def add_demonstrations(
                 else:
                     s2, app2 = domain.rstate_and_actions(kind, tr.next_state)
                     m.offer(s2, sorted(offered(app2, last)))
-                if bonus is None:
+                if not is_held:
                     m.add(s, a, r, s2)
                     continue
                 hold = (s, a, r + (hold[2] if hold is not None else 0.0))
                 if tr.done or s2 != s:
-                    m.add(s, a, hold[2] + bonus, s2)
+                    m.add(s, a, hold[2] + cost, s2)
                     hold = None
             if hold is not None and s2 is not None:
-                m.add(hold[0], hold[1], hold[2] + (bonus or 0.0), s2)
+                m.add(hold[0], hold[1], hold[2] + cost, s2)
         bar.update(1)
     bar.close()
     model.sources.append(
